@@ -64,7 +64,7 @@ export class Rng {
   }
 
   getState(): RngState {
-    return [this.s0, this.s1, this.s2, this.s3];
+    return [this.s0 >>> 0, this.s1 >>> 0, this.s2 >>> 0, this.s3 >>> 0];
   }
 
   setState(state: RngState): void {
@@ -72,7 +72,7 @@ export class Rng {
       throw new Error('Rng state must be four unsigned 32-bit integers');
     }
     if ((state[0] | state[1] | state[2] | state[3]) === 0) throw new Error('Rng state must not be all zero');
-    [this.s0, this.s1, this.s2, this.s3] = state;
+    [this.s0, this.s1, this.s2, this.s3] = [state[0] | 0, state[1] | 0, state[2] | 0, state[3] | 0];
   }
 
   /** A uniformly distributed unsigned 32-bit integer. */
