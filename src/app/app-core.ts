@@ -1,0 +1,155 @@
+/**
+ * The app's state machine without the DOM: which session runs, the fixed-step loop that advances
+ * it, and the meters the panel and the test hook read. The panel, the keyboard (later) and the test
+ * hook all act through this one object, so they can never disagree about what is running.
+ */
+import type { Vec3Out } from '../sim/spider-api';
+import { FrameStats, RealtimeMeter, SpeedMeter, type FrameSummary } from './meters';
+import type { SimSession } from './session';
+import { SimLoop, type SimLoopOptions, type Steppable } from './sim-loop';
+
+/** 'sandbox' now; issue 5 adds 'evolve' and 'drive'. */
+export type AppMode = 'sandbox' | 'evolve' | 'drive';
+
+export interface AppState {
+  mode: AppMode;
+  controller: string;
+  playing: boolean;
+  speedFactor: number;
+  /** Simulated seconds of the current session. */
+  simTime: number;
+  sternum: { x: number; y: number; z: number };
+  /** Horizontal sternum speed over the last 0.5 simulated seconds (units per second). */
+  speed: number;
+  /** Simulated seconds per wall second over the last wall second (0 while paused). */
+  realtimeFactor: number;
+  /** Why the simulation stopped, or null. */
+  health: string | null;
+}
+
+export interface PerfState extends FrameSummary {
+  realtimeFactor: number;
+  droppedSteps: number;
+}
+
+export class AppCore {
+  readonly mode: AppMode;
+  readonly loop: SimLoop;
+  private session: SimSession;
+  private readonly rtf = new RealtimeMeter(1);
+  private readonly speedMeter = new SpeedMeter(0.5);
+  readonly frames = new FrameStats(600);
+  private readonly _sternum: Vec3Out = { x: 0, y: 0, z: 0 };
+  private _health: string | null = null;
+  /** Steps the session and samples the speed meter after each step; stops on a broken simulation. */
+  private readonly stepper: Steppable;
+
+  constructor(mode: AppMode, session: SimSession, loopOptions?: SimLoopOptions) {
+    this.mode = mode;
+    this.session = session;
+    const core = this;
+    this.stepper = {
+      get controlDt() {
+        return core.session.controlDt;
+      },
+      step: () => core.stepOnce(),
+    };
+    this.loop = new SimLoop(this.stepper, loopOptions);
+    this.sampleSternum();
+  }
+
+  get current(): SimSession {
+    return this.session;
+  }
+
+  /** Swap in another session (a different controller, a replay); the clock starts afresh. */
+  setSession(session: SimSession): void {
+    this.session = session;
+    this.loop.setTarget(this.stepper);
+    this.afterRestart();
+  }
+
+  /** Once per rendered frame: wall clock in seconds (monotonic), wall seconds since the last frame. */
+  frame(wallTime: number, wallDt: number): number {
+    const steps = this.loop.advance(wallDt);
+    this.rtf.sample(wallTime, this.session.time);
+    return steps;
+  }
+
+  play(): void {
+    if (this._health === null) this.loop.play();
+  }
+  pause(): void {
+    this.loop.pause();
+  }
+  /** n control steps now (pauses first, so what you step is what you see). */
+  step(n = 1): void {
+    this.loop.pause();
+    this.loop.stepN(n);
+  }
+  reset(): void {
+    this.session.reset();
+    this.loop.setTarget(this.stepper);
+    this.afterRestart();
+  }
+  /** Controllers the current session can switch between (empty when it has one fixed controller). */
+  get controllerNames(): readonly string[] {
+    return this.session.controllerNames ?? [];
+  }
+  /** Switch the current session's controller; the spider keeps its pose, the clock keeps running. */
+  setController(name: string): void {
+    if (!this.session.setController) throw new Error(`the ${this.mode} session has no controller to switch`);
+    this.session.setController(name);
+  }
+  setSpeed(factor: number): void {
+    this.loop.setSpeed(factor);
+  }
+
+  state(): AppState {
+    const s = this._sternum;
+    return {
+      mode: this.mode,
+      controller: this.session.controllerName,
+      playing: this.loop.playing,
+      speedFactor: this.loop.speed,
+      simTime: this.session.time,
+      sternum: { x: s.x, y: s.y, z: s.z },
+      speed: this.speedMeter.value,
+      realtimeFactor: this.rtf.value,
+      health: this._health,
+    };
+  }
+
+  perf(): PerfState {
+    return { ...this.frames.summary(), realtimeFactor: this.rtf.value, droppedSteps: this.loop.droppedSteps };
+  }
+
+  /** The sternum as of the last step (the renderer and the camera read this too). */
+  get sternum(): Readonly<Vec3Out> {
+    return this._sternum;
+  }
+
+  private stepOnce(): void {
+    if (this._health !== null) return;
+    this.session.step();
+    this.sampleSternum();
+    const health = this.session.health();
+    if (health !== null) {
+      this._health = health;
+      this.loop.pause();
+    }
+  }
+
+  private sampleSternum(): void {
+    this.session.sternumPosition(this._sternum);
+    this.speedMeter.sample(this.session.time, this._sternum.x, this._sternum.z);
+  }
+
+  private afterRestart(): void {
+    this._health = this.session.health();
+    this.speedMeter.reset();
+    this.rtf.reset();
+    this.frames.reset();
+    this.sampleSternum();
+  }
+}

@@ -1,0 +1,110 @@
+/**
+ * The control panel (lil-gui): controller, play / pause / step / reset, speed, follow camera, and
+ * read-outs. It acts only through AppCore and reads only AppCore's state, like the test hook.
+ */
+import GUI, { type Controller as GuiController } from 'lil-gui';
+import type { AppCore, AppState } from './app-core';
+
+/** Human names for controller ids; unknown ids show as they are. */
+const CONTROLLER_LABELS: Record<string, string> = { rest: 'rest pose', sine: 'sine gait' };
+const SPEEDS: Record<string, number> = { '0.25×': 0.25, '0.5×': 0.5, '1×': 1, '2×': 2, '4×': 4, '8×': 8 };
+/** Read-outs refresh at this many wall seconds, not every frame: text layout is not free. */
+const READOUT_PERIOD = 0.125;
+
+export interface PanelHooks {
+  getFollow(): boolean;
+  setFollow(on: boolean): void;
+  /** Called after reset so the view can snap the camera back to the spider. */
+  afterReset(): void;
+}
+
+export interface Panel {
+  /** Per frame with the wall seconds since the last one; refreshes read-outs now and then. */
+  update(wallDt: number): void;
+  dispose(): void;
+}
+
+export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLElement): Panel {
+  const gui = new GUI({ title: 'Spider Evolution', width: 260, ...(container ? { container } : {}) });
+
+  const labels: Record<string, string> = {};
+  for (const name of core.controllerNames) labels[CONTROLLER_LABELS[name] ?? name] = name;
+  const params = {
+    controller: core.state().controller,
+    speed: 1,
+    follow: hooks.getFollow(),
+    play: () => core.play(),
+    pause: () => core.pause(),
+    step: () => core.step(1),
+    reset: () => {
+      core.reset();
+      hooks.afterReset();
+    },
+  };
+
+  const controllers: GuiController[] = [];
+  if (core.controllerNames.length > 0) {
+    controllers.push(
+      gui
+        .add(params, 'controller', labels)
+        .name('controller')
+        .onChange((name: string) => core.setController(name)),
+    );
+  }
+  const playCtl = gui.add(params, 'play').name('▶ play');
+  const pauseCtl = gui.add(params, 'pause').name('❚❚ pause');
+  gui.add(params, 'step').name('step (1/60 s)');
+  gui.add(params, 'reset').name('↺ reset');
+  controllers.push(
+    gui
+      .add(params, 'speed', SPEEDS)
+      .name('speed')
+      .onChange((v: number) => core.setSpeed(v)),
+  );
+  controllers.push(
+    gui
+      .add(params, 'follow')
+      .name('follow camera')
+      .onChange((on: boolean) => hooks.setFollow(on)),
+  );
+
+  const out = { simTime: '', rtf: '', height: '', speed: '', status: '' };
+  const readouts = gui.addFolder('read-outs');
+  const outCtls = [
+    readouts.add(out, 'simTime').name('sim time'),
+    readouts.add(out, 'rtf').name('real-time factor'),
+    readouts.add(out, 'height').name('sternum height'),
+    readouts.add(out, 'speed').name('speed'),
+    readouts.add(out, 'status').name('status'),
+  ];
+  for (const c of outCtls) c.disable();
+
+  let sinceRefresh = Infinity;
+  const refresh = (s: AppState): void => {
+    out.simTime = `${s.simTime.toFixed(2)} s`;
+    out.rtf = s.playing ? `${s.realtimeFactor.toFixed(2)}×` : 'paused';
+    out.height = s.sternum.y.toFixed(3);
+    out.speed = `${s.speed.toFixed(2)} /s`;
+    out.status = s.health ?? (s.playing ? 'running' : 'paused');
+    for (const c of outCtls) c.updateDisplay();
+    // Play and pause are one action at a time: show only the one that applies.
+    playCtl.show(!s.playing);
+    pauseCtl.show(s.playing);
+    if (params.controller !== s.controller) {
+      params.controller = s.controller;
+      for (const c of controllers) c.updateDisplay();
+    }
+  };
+
+  return {
+    update(wallDt: number): void {
+      sinceRefresh += wallDt;
+      if (sinceRefresh < READOUT_PERIOD) return;
+      sinceRefresh = 0;
+      refresh(core.state());
+    },
+    dispose(): void {
+      gui.destroy();
+    },
+  };
+}
