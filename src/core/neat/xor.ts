@@ -1,0 +1,119 @@
+/**
+ * NEAT on XOR, the classic check of a NEAT implementation: inputs (a, b) plus the bias, one
+ * output, fitness (4 − Σ|error|)², solved when all four outputs are on the right side of 0.5.
+ * Evaluations are counted genome by genome (in population order) up to the first solver.
+ */
+import { Activation } from '../cppn/activation';
+import { compileCppn } from '../cppn/cppn-network';
+import { mixSeed, Rng } from '../rng/rng';
+import type { GenomeData } from './genome-types';
+import { hiddenCount, type GenomeInit } from './genome';
+import { Population } from './population';
+import { XOR_NEAT_SETTINGS } from './presets';
+import type { NeatSettings } from './settings';
+
+export const XOR_INIT: GenomeInit = {
+  numInputs: 3,
+  numOutputs: 1,
+  outputActivation: Activation.UnsignedSigmoid,
+  hiddenActivation: 'random',
+};
+
+const CASES: ReadonlyArray<readonly [number, number, number]> = [
+  [0, 0, 0],
+  [0, 1, 1],
+  [1, 0, 1],
+  [1, 1, 0],
+];
+
+export interface XorScore {
+  fitness: number;
+  solved: boolean;
+}
+
+/** Scores a genome on the four XOR cases (the CPPN evaluator settles an acyclic net fully). */
+export function scoreXor(genome: GenomeData): XorScore {
+  const net = compileCppn(genome);
+  const input = new Float64Array(3);
+  const out = new Float64Array(1);
+  let error = 0;
+  let solved = true;
+  for (const [a, b, target] of CASES) {
+    input[0] = a;
+    input[1] = b;
+    input[2] = 1;
+    net.evaluate(input, out);
+    const y = out[0]!;
+    error += Math.abs(target - y);
+    if (target === 1 ? !(y > 0.5) : !(y < 0.5)) solved = false;
+  }
+  return { fitness: (4 - error) ** 2, solved };
+}
+
+export interface XorRunResult {
+  solved: boolean;
+  /** Genomes evaluated up to and including the first solver (all of them when unsolved). */
+  evaluations: number;
+  generations: number;
+  /** Hidden neurons and links of the solver (of the last best genome when unsolved). */
+  hidden: number;
+  connections: number;
+}
+
+export function runXor(seed: number, settings: NeatSettings = XOR_NEAT_SETTINGS, maxGenerations = 300): XorRunResult {
+  const pop = Population.create(settings, XOR_INIT, new Rng(seed));
+  let evaluations = 0;
+  let best: GenomeData | null = null;
+  for (let gen = 0; gen < maxGenerations; gen++) {
+    const fitness = new Map<number, number>();
+    let bestFitness = -Infinity;
+    for (const g of pop.genomes) {
+      const score = scoreXor(g);
+      evaluations++;
+      if (score.solved) {
+        return { solved: true, evaluations, generations: gen + 1, hidden: hiddenCount(g), connections: g.links.length };
+      }
+      fitness.set(g.id, score.fitness);
+      if (score.fitness > bestFitness) {
+        bestFitness = score.fitness;
+        best = g;
+      }
+    }
+    pop.tell(fitness);
+    pop.epoch();
+  }
+  return { solved: false, evaluations, generations: maxGenerations, hidden: best ? hiddenCount(best) : 0, connections: best ? best.links.length : 0 };
+}
+
+export interface XorSummary {
+  runs: number;
+  solved: number;
+  evals_mean: number;
+  evals_median: number;
+  evals_worst: number;
+  hidden_mean: number;
+  connections_mean: number;
+}
+
+/** Run k uses the seed mixSeed(seed, k). */
+export function runXorBatch(runs: number, seed: number, settings: NeatSettings = XOR_NEAT_SETTINGS, maxGenerations = 300): XorSummary {
+  const results: XorRunResult[] = [];
+  for (let k = 0; k < runs; k++) results.push(runXor(mixSeed(seed, k), settings, maxGenerations));
+  return summariseXor(results);
+}
+
+export function summariseXor(results: readonly XorRunResult[]): XorSummary {
+  const n = results.length;
+  const evals = results.map((r) => r.evaluations).sort((a, b) => a - b);
+  const mean = (xs: number[]) => (xs.length > 0 ? xs.reduce((a, b) => a + b, 0) / xs.length : 0);
+  const mid = n >> 1;
+  return {
+    runs: n,
+    solved: results.filter((r) => r.solved).length,
+    evals_mean: mean(evals),
+    evals_median: n === 0 ? 0 : n % 2 ? evals[mid]! : (evals[mid - 1]! + evals[mid]!) / 2,
+    evals_worst: n === 0 ? 0 : evals[n - 1]!,
+    hidden_mean: mean(results.map((r) => r.hidden)),
+    connections_mean: mean(results.map((r) => r.connections)),
+  };
+}
