@@ -27,8 +27,13 @@ export interface AppState {
   health: string | null;
 }
 
-export interface PerfState extends FrameSummary {
+export interface PerfState {
+  /** Main-thread work per frame (sim steps + drawing + panel), ms, last ≤ 600 frames. */
+  work: FrameSummary;
+  /** Wall time between frames, ms (1000 / frame rate), last ≤ 600 frames. */
+  interval: FrameSummary;
   realtimeFactor: number;
+  /** Control steps skipped because a frame hit the per-frame step cap. */
   droppedSteps: number;
 }
 
@@ -38,7 +43,9 @@ export class AppCore {
   private session: SimSession;
   private readonly rtf = new RealtimeMeter(1);
   private readonly speedMeter = new SpeedMeter(0.5);
+  /** The frame loop records each frame's work time here (ms). */
   readonly frames = new FrameStats(600);
+  private readonly intervals = new FrameStats(600);
   private readonly _sternum: Vec3Out = { x: 0, y: 0, z: 0 };
   private _health: string | null = null;
   /** Steps the session and samples the speed meter after each step; stops on a broken simulation. */
@@ -71,6 +78,7 @@ export class AppCore {
 
   /** Once per rendered frame: wall clock in seconds (monotonic), wall seconds since the last frame. */
   frame(wallTime: number, wallDt: number): number {
+    if (wallDt > 0) this.intervals.record(wallDt * 1000);
     const steps = this.loop.advance(wallDt);
     this.rtf.sample(wallTime, this.session.time);
     return steps;
@@ -121,7 +129,12 @@ export class AppCore {
   }
 
   perf(): PerfState {
-    return { ...this.frames.summary(), realtimeFactor: this.rtf.value, droppedSteps: this.loop.droppedSteps };
+    return {
+      work: this.frames.summary(),
+      interval: this.intervals.summary(),
+      realtimeFactor: this.rtf.value,
+      droppedSteps: this.loop.droppedSteps,
+    };
   }
 
   /** The sternum as of the last step (the renderer and the camera read this too). */
@@ -149,7 +162,6 @@ export class AppCore {
     this._health = this.session.health();
     this.speedMeter.reset();
     this.rtf.reset();
-    this.frames.reset();
     this.sampleSternum();
   }
 }

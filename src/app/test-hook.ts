@@ -8,7 +8,7 @@ import type { AppCore, AppState, PerfState } from './app-core';
 export interface SpiderHook {
   /** Snapshot: { mode, controller, simTime, sternum: { x, y, z }, speed, ... } (plain JSON). */
   state(): AppState;
-  /** Frame-time statistics of the last ≤ 600 frames and the real-time factor. */
+  /** Frame work time and frame interval statistics (last ≤ 600 frames) and the real-time factor. */
   perf(): PerfState;
   /** Names setController accepts in the current mode. */
   controllers(): string[];
