@@ -1,0 +1,25 @@
+/**
+ * What a worker hosts: a module (or object) with `handle(context, job) → result`. The same handler
+ * runs in a Web Worker, a Node worker thread, or in-process (SerialEvaluator), so there is one
+ * evaluation code path. `context` is sent once per worker (task settings and the like) and is the
+ * same object for every job on that worker: cache anything derived from it (a WeakMap keyed by it,
+ * or `setup`).
+ */
+export interface JobHandler<Context, Job, Result> {
+  /** Optional one-time preparation when a worker starts; a throw makes the pool fail fast. */
+  setup?(context: Context): void | Promise<void>;
+  /** Evaluates one job. A throw becomes a failed outcome with its message; the worker lives on. */
+  handle(context: Context, job: Job): Result | Promise<Result>;
+  /** Buffers of the result to transfer instead of copy (they are detached in the worker). */
+  transferables?(result: Result): ArrayBuffer[];
+}
+
+// `any` so a registry can hold handlers of unrelated types; the pool's type parameters carry them.
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+export type AnyJobHandler = JobHandler<any, any, any>;
+
+/**
+ * The handlers a worker entry can host, by key. A loader (a dynamic import) keeps a worker from
+ * loading every handler's code; Vite splits each into its own chunk.
+ */
+export type HandlerRegistry = Readonly<Record<string, () => AnyJobHandler | Promise<AnyJobHandler>>>;
