@@ -1,0 +1,60 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { decodeGenome } from '../../../src/core/hyperneat/decode';
+import {
+  NetworkController,
+  controllerFromGenome,
+  parseNetworkControllerSettings,
+} from '../../../src/core/hyperneat/network-controller';
+import { THESIS_SUBSTRATE } from '../../../src/core/hyperneat/substrate';
+import { parseMultineatGenome } from '../../../src/core/genome-io/multineat-genome';
+import { RecurrentNetwork } from '../../../src/core/network/recurrent-network';
+
+const walker = parseMultineatGenome(readFileSync(new URL('../../fixtures/thesis/WalkingChampion.genome', import.meta.url), 'utf8'));
+const inputsAt = (step: number): Float64Array => Float64Array.from({ length: 56 }, (_, i) => Math.sin(0.37 * i + 0.1 * step));
+
+describe('NetworkController', () => {
+  it('flush: each step is flush, write inputs, k activations, read outputs 56..111', () => {
+    const data = decodeGenome(walker, THESIS_SUBSTRATE);
+    const ctl = new NetworkController(data, { activationsPerStep: 8 });
+    const ref = new RecurrentNetwork(data);
+    const out = new Float64Array(56);
+    for (let step = 0; step < 4; step++) {
+      const x = inputsAt(step);
+      ctl.act(x, step / 60, out);
+      ref.flush();
+      ref.setInputs(x);
+      for (let k = 0; k < 8; k++) ref.activate();
+      expect([...out]).toEqual([...ref.values.slice(56, 112)]);
+    }
+  });
+
+  it('keep: state carries over between steps until reset()', () => {
+    const data = decodeGenome(walker, THESIS_SUBSTRATE);
+    const keep = controllerFromGenome(walker, THESIS_SUBSTRATE, { activationsPerStep: 2, recurrentState: 'keep' });
+    const ref = new RecurrentNetwork(data);
+    const out = new Float64Array(56);
+    for (let step = 0; step < 3; step++) {
+      keep.act(inputsAt(step), 0, out);
+      ref.setInputs(inputsAt(step));
+      ref.activate();
+      ref.activate();
+    }
+    expect([...out]).toEqual([...ref.values.slice(56, 112)]);
+    const flushEach = controllerFromGenome(walker, THESIS_SUBSTRATE, { activationsPerStep: 2 });
+    const outFlush = new Float64Array(56);
+    for (let step = 0; step < 3; step++) flushEach.act(inputsAt(step), 0, outFlush);
+    expect([...out]).not.toEqual([...outFlush]); // the walker's recurrent links do matter
+    keep.reset();
+    keep.act(inputsAt(2), 0, out);
+    flushEach.act(inputsAt(2), 0, outFlush);
+    expect([...out]).toEqual([...outFlush]);
+  });
+
+  it('validates settings: defaults fill gaps, unknown keys and bad values are named', () => {
+    expect(parseNetworkControllerSettings({})).toEqual({ activationsPerStep: 4, recurrentState: 'flush' });
+    expect(() => parseNetworkControllerSettings({ activationsPerStep: 0, recurrentState: 'hold', colour: 1 })).toThrow(
+      /activationsPerStep: .*recurrentState: .*colour/s,
+    );
+  });
+});
