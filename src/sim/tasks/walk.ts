@@ -1,0 +1,123 @@
+/**
+ * Walk forward, along +z (the thesis's Walking07/08). Fitness, as its program computed it:
+ *
+ *   max(max_z − max_|x|, 0) × vibration [× 1/(1 + vital part-seconds/29) when penalised]
+ *
+ * max_z is the furthest the sternum got along +z and max_|x| the furthest it got sideways, both
+ * in world coordinates (the spider spawns at x = z = 0) and both starting from 0; vibration =
+ * 1 − (joints flipping direction more than 5 times a second)/40. Vital contact: 'end' stops the
+ * episode (the earlier walkers), 'penalise' multiplies by 1/(1 + Σ dt·parts/29) (Walking07),
+ * 'ignore' lets it go on (Walking08). Optional hopeless checks stop a walker early.
+ */
+import { z } from 'zod';
+import type { SpiderSim, Vec3Out } from '../spider-api';
+import { VitalContactLog, baseSettingsFields, vitalContactRuleSchema } from './common';
+import type { StepVerdict, Task, TaskDefinition, TaskStepInfo } from './task';
+import { VibrationMeter } from './vibration';
+
+const hopelessCheckSchema = z.strictObject({
+  /** Scored seconds at which to check. */
+  atSeconds: z.number().positive(),
+  /** Stop unless max(max_z − max_|x|, 0) has reached this by then. */
+  minDistance: z.number().nonnegative(),
+});
+
+export const walkSettingsSchema = z.strictObject({
+  task: z.literal('walk'),
+  ...baseSettingsFields(15),
+  vitalContact: vitalContactRuleSchema.default('penalise'),
+  vibrationHz: z.number().positive().default(5),
+  /** Early termination of hopeless walkers (not in the thesis; none by default). */
+  hopeless: z.array(hopelessCheckSchema).default([]),
+});
+export type WalkSettings = z.infer<typeof walkSettingsSchema>;
+
+/** The thesis's walk formula on its three ingredients. */
+export function walkFitness(maxZ: number, maxAbsX: number, vibration: number, vitalPenalty: number): number {
+  return Math.max(maxZ - maxAbsX, 0) * vibration * vitalPenalty;
+}
+
+const _p: Vec3Out = { x: 0, y: 0, z: 0 };
+
+export class WalkTask implements Task {
+  readonly name = 'walk';
+  readonly worstFitness = 0;
+  stopReason: string | null = null;
+  private maxZ = 0;
+  private maxAbsX = 0;
+  private elapsed = 0;
+  private nextCheck = 0;
+  private readonly checks: readonly { atSeconds: number; minDistance: number }[];
+  private readonly vibration: VibrationMeter;
+  private readonly vital = new VitalContactLog();
+
+  constructor(readonly settings: WalkSettings) {
+    this.vibration = new VibrationMeter(settings.vibrationHz);
+    this.checks = [...settings.hopeless].sort((a, b) => a.atSeconds - b.atSeconds);
+  }
+
+  begin(_spider: SpiderSim): void {
+    this.maxZ = 0;
+    this.maxAbsX = 0;
+    this.elapsed = 0;
+    this.nextCheck = 0;
+    this.stopReason = null;
+    this.vibration.reset();
+    this.vital.reset();
+  }
+
+  /** max(max_z − max_|x|, 0) so far. */
+  distance(): number {
+    return Math.max(this.maxZ - this.maxAbsX, 0);
+  }
+
+  step(spider: SpiderSim, info: TaskStepInfo): StepVerdict {
+    this.vibration.record(info.targets, info.anglesBefore);
+    spider.sternumPosition(_p);
+    if (_p.z > this.maxZ) this.maxZ = _p.z;
+    const ax = Math.abs(_p.x);
+    if (ax > this.maxAbsX) this.maxAbsX = ax;
+    this.elapsed = info.time;
+    this.vital.record(info.vitalContact, info.vitalParts, info.dt);
+    if (info.vitalContact && this.settings.vitalContact === 'end') {
+      this.stopReason = 'vital-contact';
+      return 'stop';
+    }
+    // Half a step of slack so a check at t lands on the step that reaches t despite rounding.
+    while (this.nextCheck < this.checks.length && info.time >= this.checks[this.nextCheck]!.atSeconds - info.dt / 2) {
+      const check = this.checks[this.nextCheck++]!;
+      if (this.distance() < check.minDistance) {
+        this.stopReason = 'hopeless';
+        return 'stop';
+      }
+    }
+    return 'continue';
+  }
+
+  private vitalPenalty(): number {
+    return this.settings.vitalContact === 'penalise' ? this.vital.penaltyFactor() : 1;
+  }
+
+  fitness(): number {
+    return walkFitness(this.maxZ, this.maxAbsX, this.vibration.factor(this.elapsed), this.vitalPenalty());
+  }
+
+  summary(): Record<string, number> {
+    return {
+      fitness: this.fitness(),
+      maxZ: this.maxZ,
+      maxAbsX: this.maxAbsX,
+      vibration: this.vibration.factor(this.elapsed),
+      vibratingJoints: this.vibration.vibratingJoints(this.elapsed),
+      vitalContactSeconds: this.vital.contactSeconds,
+      vitalPenalty: this.vitalPenalty(),
+    };
+  }
+}
+
+export const walkTask: TaskDefinition<WalkSettings> = {
+  name: 'walk',
+  description: 'Walk along +z: max(max_z − max_|x|, 0) × vibration (thesis Walking07/08).',
+  schema: walkSettingsSchema,
+  create: (settings) => new WalkTask(settings),
+};

@@ -1,0 +1,98 @@
+import { describe, expect, it } from 'vitest';
+import type { TaskStepInfo } from '../../../src/sim/tasks/task';
+import { WalkTask, walkFitness, walkSettingsSchema } from '../../../src/sim/tasks/walk';
+import { FakeSpider } from './fake-spider';
+
+const dt = 0.1;
+const still = new Float64Array(40);
+
+function info(step: number, vitalParts = 0, targets = still): TaskStepInfo {
+  return { step, time: (step + 1) * dt, dt, anglesBefore: still, targets, vitalContact: vitalParts > 0, vitalParts };
+}
+
+/** Feeds a sternum path ([x, z] per step) to a walk task. */
+function run(path: [number, number][], overrides: Record<string, unknown> = {}, vital: number[] = []) {
+  const task = new WalkTask(walkSettingsSchema.parse({ task: 'walk', ...overrides }));
+  const spider = new FakeSpider();
+  task.begin(spider);
+  const verdicts: string[] = [];
+  for (const [k, [x, z]] of path.entries()) {
+    spider.position = { x, y: 1, z };
+    const v = task.step(spider, info(k, vital[k] ?? 0));
+    verdicts.push(v);
+    if (v === 'stop') break;
+  }
+  return { task, verdicts };
+}
+
+const PATH: [number, number][] = [
+  [0.1, 0.5],
+  [-0.6, 1.0],
+  [0.3, 0.8],
+  [0.2, 2.0],
+];
+
+describe('walk fitness', () => {
+  it('is max(max_z − max_|x|, 0) × vibration', () => {
+    const { task } = run(PATH, { vitalContact: 'ignore' });
+    expect(task.summary().maxZ).toBe(2.0);
+    expect(task.summary().maxAbsX).toBe(0.6);
+    expect(task.fitness()).toBeCloseTo(1.4, 14);
+    expect(walkFitness(2, 0.6, 0.5, 1)).toBeCloseTo(0.7, 14);
+  });
+
+  it('never goes below 0, and max_z starts at 0 (the spawn point)', () => {
+    const { task } = run([
+      [0.0, -1],
+      [0.2, -2],
+    ]);
+    expect(task.summary().maxZ).toBe(0);
+    expect(task.fitness()).toBe(0);
+    const sideways = run([
+      [3, 1],
+      [4, 2],
+    ]);
+    expect(sideways.task.fitness()).toBe(0);
+  });
+
+  it("variant 'end': stops on vital contact with the furthest point reached until then", () => {
+    const { task, verdicts } = run(PATH, { vitalContact: 'end' }, [0, 0, 1, 0]);
+    expect(verdicts).toEqual(['continue', 'continue', 'stop']);
+    expect(task.stopReason).toBe('vital-contact');
+    expect(task.fitness()).toBeCloseTo(1.0 - 0.6, 14);
+  });
+
+  it("variant 'penalise' (the default): × 1/(1 + Σ dt·parts/29)", () => {
+    const { task, verdicts } = run(PATH, {}, [0, 3, 0, 1]);
+    expect(verdicts.every((v) => v === 'continue')).toBe(true);
+    const partSeconds = (3 * dt + 1 * dt) / 29;
+    expect(task.summary().vitalContactSeconds).toBeCloseTo(2 * dt, 14);
+    expect(task.fitness()).toBeCloseTo(1.4 / (1 + partSeconds), 14);
+  });
+
+  it("variant 'ignore': vital contact changes nothing", () => {
+    const { task } = run(PATH, { vitalContact: 'ignore' }, [1, 1, 1, 1]);
+    expect(task.fitness()).toBeCloseTo(1.4, 14);
+  });
+
+  it('applies the 5 Hz vibration penalty', () => {
+    const task = new WalkTask(walkSettingsSchema.parse({ task: 'walk' }));
+    const spider = new FakeSpider();
+    task.begin(spider);
+    spider.position = { x: 0, y: 1, z: 1 };
+    const up = new Float64Array(40).fill(1);
+    for (let k = 0; k < 10; k++) task.step(spider, info(k, 0, k % 2 === 0 ? up : still)); // 10 flips in 1 s
+    expect(task.summary().vibratingJoints).toBe(40);
+    expect(task.fitness()).toBe(0);
+  });
+
+  it('stops a hopeless walker at the checks given', () => {
+    const hopeless = run(PATH, { hopeless: [{ atSeconds: 0.2, minDistance: 0.5 }] });
+    expect(hopeless.verdicts).toEqual(['continue', 'stop']);
+    expect(hopeless.task.stopReason).toBe('hopeless');
+    const fine = run(PATH, { hopeless: [{ atSeconds: 0.35, minDistance: 1 }, { atSeconds: 0.2, minDistance: 0.3 }] });
+    expect(fine.verdicts).toEqual(['continue', 'continue', 'stop']); // 0.2 s passes (0.4 ≥ 0.3); the 0.35 s check lands on the nearest step, 0.3 s, and fails (0.4 < 1)
+    const never = run(PATH, { hopeless: [{ atSeconds: 0.4, minDistance: 1.4 }] });
+    expect(never.verdicts.at(-1)).toBe('continue');
+  });
+});
