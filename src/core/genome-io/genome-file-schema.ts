@@ -1,0 +1,93 @@
+/**
+ * zod schema of the genome file, version 1 (see genome-file.ts for the format). Objects are
+ * strict (unknown keys are errors); zod 4 numbers reject NaN and ±Infinity. `task` and `neat`
+ * are opaque records here: their owners validate them.
+ */
+import { z } from 'zod';
+import { ACTIVATION_COUNT } from '../cppn/activation';
+import { networkControllerSettingsSchema } from '../hyperneat/network-controller';
+
+export const GENOME_FILE_FORMAT = 'spider-evolution/genome';
+export const GENOME_FILE_VERSION = 1;
+
+const activationId = z.number().int().min(0).max(ACTIVATION_COUNT - 1);
+
+export const neuronSchema = z
+  .object({
+    id: z.number().int().positive(),
+    type: z.union([z.literal(1), z.literal(2), z.literal(3), z.literal(4)]),
+    splitY: z.number(),
+    activation: activationId,
+    a: z.number(),
+    b: z.number(),
+    timeConstant: z.number(),
+    bias: z.number(),
+  })
+  .strict();
+
+export const linkSchema = z
+  .object({
+    innovation: z.number().int().nonnegative(),
+    from: z.number().int().positive(),
+    to: z.number().int().positive(),
+    weight: z.number(),
+    recurrent: z.boolean(),
+  })
+  .strict();
+
+export const genomeSchema = z
+  .object({
+    id: z.number().int().nonnegative(),
+    neurons: z.array(neuronSchema).min(1),
+    links: z.array(linkSchema),
+  })
+  .strict();
+
+const point = z.array(z.number()).min(1);
+
+export const substrateSchema = z
+  .object({
+    inputs: z.array(point).min(1),
+    hidden: z.array(point),
+    outputs: z.array(point).min(1),
+    links: z
+      .object({
+        inputHidden: z.boolean(),
+        inputOutput: z.boolean(),
+        hiddenHidden: z.boolean(),
+        hiddenOutput: z.boolean(),
+        outputHidden: z.boolean(),
+        outputOutput: z.boolean(),
+        loopedHidden: z.boolean(),
+        loopedOutput: z.boolean(),
+      })
+      .strict(),
+    hiddenActivation: activationId,
+    outputActivation: activationId,
+    maxWeight: z.number().positive(),
+  })
+  .strict();
+
+export const provenanceSchema = z
+  .object({
+    created: z.iso.datetime(),
+    generation: z.number().int().nonnegative(),
+    fitness: z.number().nullable(),
+    source: z.string(),
+    command: z.string().optional(),
+  })
+  .strict();
+
+export const genomeFileSchema = z
+  .object({
+    format: z.literal(GENOME_FILE_FORMAT),
+    version: z.literal(GENOME_FILE_VERSION),
+    genome: genomeSchema,
+    substrate: substrateSchema,
+    controller: networkControllerSettingsSchema,
+    task: z.record(z.string(), z.unknown()).optional(),
+    neat: z.record(z.string(), z.unknown()).optional(),
+    seed: z.number().int().nonnegative().optional(),
+    provenance: provenanceSchema,
+  })
+  .strict();

@@ -1,0 +1,154 @@
+/**
+ * The genome file (`spider-evolution/genome`, version 1): one evolved CPPN with everything needed
+ * to replay it alone — the substrate it is decoded onto, the controller settings, the task and
+ * NEAT settings it was evolved with (opaque here; their owners validate them), the run seed and
+ * where it came from. Loading is a pure function that validates everything and throws a
+ * GenomeFileError listing each problem by JSON path (or line for malformed JSON); saving is
+ * canonical, so save → load → save is byte-identical.
+ */
+import type { NetworkControllerSettings } from '../hyperneat/network-controller';
+import { cppnInputCount, LINK_CLASS_NAMES, substrateProblems, type Substrate } from '../hyperneat/substrate';
+import { NeuronType, type GenomeData } from '../neat/genome-types';
+import { canonicalJson } from './canonical-json';
+import { GenomeFileError } from './errors';
+import { genomeProblems, jsonLocator } from './genome-check';
+import { GENOME_FILE_FORMAT, GENOME_FILE_VERSION, genomeFileSchema } from './genome-file-schema';
+
+export interface Provenance {
+  /** ISO 8601 time the file was written (set by the front end; core has no clock). */
+  created: string;
+  generation: number;
+  /** Fitness on the task below, or null when not evaluated. */
+  fitness: number | null;
+  /** Free text: which program or run produced it (e.g. "train", "thesis WalkingChampion"). */
+  source: string;
+  command?: string;
+}
+
+export interface GenomeFile {
+  format: typeof GENOME_FILE_FORMAT;
+  version: typeof GENOME_FILE_VERSION;
+  genome: GenomeData;
+  substrate: Substrate;
+  controller: NetworkControllerSettings;
+  task?: Record<string, unknown>;
+  neat?: Record<string, unknown>;
+  seed?: number;
+  provenance: Provenance;
+}
+
+export type GenomeFileContent = Omit<GenomeFile, 'format' | 'version'>;
+
+export function makeGenomeFile(content: GenomeFileContent): GenomeFile {
+  return { format: GENOME_FILE_FORMAT, version: GENOME_FILE_VERSION, ...content };
+}
+
+/** The same data with keys in canonical order (optional fields only when present). */
+function canonical(f: GenomeFile): Record<string, unknown> {
+  const g = f.genome;
+  const s = f.substrate;
+  const out: Record<string, unknown> = {
+    format: f.format,
+    version: f.version,
+    genome: {
+      id: g.id,
+      neurons: g.neurons.map((n) => ({
+        id: n.id,
+        type: n.type,
+        splitY: n.splitY,
+        activation: n.activation,
+        a: n.a,
+        b: n.b,
+        timeConstant: n.timeConstant,
+        bias: n.bias,
+      })),
+      links: g.links.map((l) => ({ innovation: l.innovation, from: l.from, to: l.to, weight: l.weight, recurrent: l.recurrent })),
+    },
+    substrate: {
+      inputs: s.inputs.map((p) => [...p]),
+      hidden: s.hidden.map((p) => [...p]),
+      outputs: s.outputs.map((p) => [...p]),
+      links: Object.fromEntries(LINK_CLASS_NAMES.map((n) => [n, s.links[n]])),
+      hiddenActivation: s.hiddenActivation,
+      outputActivation: s.outputActivation,
+      maxWeight: s.maxWeight,
+    },
+    controller: { activationsPerStep: f.controller.activationsPerStep, recurrentState: f.controller.recurrentState },
+  };
+  if (f.task !== undefined) out.task = f.task;
+  if (f.neat !== undefined) out.neat = f.neat;
+  if (f.seed !== undefined) out.seed = f.seed;
+  const p = f.provenance;
+  out.provenance = {
+    created: p.created,
+    generation: p.generation,
+    fitness: p.fitness,
+    source: p.source,
+    ...(p.command !== undefined ? { command: p.command } : {}),
+  };
+  return out;
+}
+
+/** Canonical text (validated first: an invalid file is never written). */
+export function formatGenomeFile(f: GenomeFile): string {
+  const text = canonicalJson(canonical(f));
+  genomeFileFromJson(JSON.parse(text), 'genome file to save');
+  return text;
+}
+
+function pathOf(path: readonly PropertyKey[]): string {
+  let out = '';
+  for (const key of path) out += typeof key === 'number' ? `[${key}]` : `${out ? '.' : ''}${String(key)}`;
+  return out || '(root)';
+}
+
+/** Validates parsed JSON as a genome file. */
+export function genomeFileFromJson(json: unknown, file = 'genome file'): GenomeFile {
+  const head = json as { format?: unknown; version?: unknown } | null;
+  if (head === null || typeof head !== 'object' || Array.isArray(head)) throw new GenomeFileError(file, ['(root): expected a JSON object']);
+  if (head.format !== GENOME_FILE_FORMAT) {
+    throw new GenomeFileError(file, [`format: expected "${GENOME_FILE_FORMAT}", found ${JSON.stringify(head.format)}`]);
+  }
+  if (head.version !== GENOME_FILE_VERSION) {
+    throw new GenomeFileError(file, [`version: unsupported version ${JSON.stringify(head.version)} (this program reads version ${GENOME_FILE_VERSION})`]);
+  }
+  const parsed = genomeFileSchema.safeParse(json);
+  if (!parsed.success) throw new GenomeFileError(file, parsed.error.issues.map((i) => `${pathOf(i.path)}: ${i.message}`));
+  const f = parsed.data as GenomeFile;
+  const problems = [...genomeProblems(f.genome, jsonLocator('genome')), ...substrateProblems(f.substrate).map((p) => `substrate.${p}`)];
+  if (problems.length === 0) problems.push(...cppnFitProblems(f.genome, f.substrate));
+  if (problems.length > 0) throw new GenomeFileError(file, problems);
+  return f;
+}
+
+/** Can this CPPN be decoded onto this substrate? */
+export function cppnFitProblems(genome: GenomeData, substrate: Substrate): string[] {
+  const inputs = genome.neurons.filter((n) => n.type === NeuronType.Input || n.type === NeuronType.Bias).length;
+  const outputs = genome.neurons.filter((n) => n.type === NeuronType.Output).length;
+  const need = cppnInputCount(substrate);
+  const problems: string[] = [];
+  if (inputs !== need) problems.push(`genome: the CPPN has ${inputs} inputs (bias included); the substrate needs ${need}`);
+  if (outputs < 2) problems.push(`genome: the CPPN has ${outputs} outputs; decoding needs 2 (link, weight)`);
+  return problems;
+}
+
+/** Line and column of a character offset. */
+function lineColumn(text: string, offset: number): string {
+  const before = text.slice(0, offset).split('\n');
+  return `line ${before.length}, column ${before[before.length - 1]!.length + 1}`;
+}
+
+/** Parses and validates a genome file's text. */
+export function parseGenomeFile(text: string, file = 'genome file'): GenomeFile {
+  let json: unknown;
+  try {
+    json = JSON.parse(text);
+  } catch (e) {
+    const msg = e instanceof Error ? e.message : String(e);
+    const pos = /position (\d+)/.exec(msg);
+    const where = pos ? lineColumn(text, Number(pos[1])) : lineColumn(text, text.length);
+    const truncated = /end of JSON input|Unterminated/i.test(msg) || (pos !== null && Number(pos[1]) >= text.trimEnd().length);
+    throw new GenomeFileError(file, [`${where}: ${truncated ? 'truncated JSON' : 'malformed JSON'} (${msg.replace(/\s*\(line \d+ column \d+\)/, '')})`]);
+  }
+  return genomeFileFromJson(json, file);
+}

@@ -1,0 +1,127 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { GenomeFileError } from '../../../src/core/genome-io/errors';
+import { formatGenomeFile, makeGenomeFile, parseGenomeFile, type GenomeFile } from '../../../src/core/genome-io/genome-file';
+import { parseAnyGenome } from '../../../src/core/genome-io/load-genome';
+import { parseMultineatGenome } from '../../../src/core/genome-io/multineat-genome';
+import { THESIS_SUBSTRATE } from '../../../src/core/hyperneat/substrate';
+import { Rng } from '../../../src/core/rng/rng';
+import { randomCppn } from '../cppn/random-cppn';
+
+const walkerText = readFileSync(new URL('../../fixtures/thesis/WalkingChampion.genome', import.meta.url), 'utf8');
+const walker = parseMultineatGenome(walkerText);
+
+function walkerFile(extra: Partial<GenomeFile> = {}): GenomeFile {
+  return makeGenomeFile({
+    genome: walker,
+    substrate: THESIS_SUBSTRATE,
+    controller: { activationsPerStep: 8, recurrentState: 'flush' },
+    task: { kind: 'walk', seconds: 30, nested: { a: [1, 2, { b: null }] } },
+    neat: { PopulationSize: 150, MaxWeight: 3 },
+    seed: 7,
+    provenance: { created: '2017-06-01T12:00:00Z', generation: 0, fitness: 2.5, source: 'thesis WalkingChampion', command: 'import' },
+    ...extra,
+  });
+}
+
+function problemsOf(text: string): readonly string[] {
+  try {
+    parseGenomeFile(text);
+  } catch (e) {
+    if (e instanceof GenomeFileError) return e.problems;
+    throw e;
+  }
+  throw new Error('expected a GenomeFileError');
+}
+
+describe('genome file', () => {
+  it('save → load → save is byte-identical, and load gives back the same data', () => {
+    const text = formatGenomeFile(walkerFile());
+    const loaded = parseGenomeFile(text);
+    expect(loaded.genome).toEqual(walker);
+    expect(loaded.substrate).toEqual(THESIS_SUBSTRATE);
+    expect(loaded.task).toEqual(walkerFile().task);
+    expect(formatGenomeFile(loaded)).toBe(text);
+  });
+
+  it('keeps full double precision of evolved values (random genomes, optional fields absent)', () => {
+    const rng = new Rng(41);
+    for (let i = 0; i < 20; i++) {
+      const genome = { ...randomCppn(rng, { inputs: 6, outputs: 2, hidden: rng.int(12), density: 0.3, cycles: rng.int(3) }), id: i };
+      const f = makeGenomeFile({
+        genome,
+        substrate: THESIS_SUBSTRATE,
+        controller: { activationsPerStep: 4, recurrentState: 'keep' },
+        provenance: { created: '2026-12-13T06:00:00.000Z', generation: i, fitness: null, source: 'test' },
+      });
+      const text = formatGenomeFile(f);
+      const back = parseGenomeFile(text);
+      expect(back.genome).toEqual(genome);
+      expect(formatGenomeFile(back)).toBe(text);
+      expect('seed' in back).toBe(false);
+    }
+  });
+
+  it('is readable: one gene per line', () => {
+    const text = formatGenomeFile(walkerFile());
+    expect(text).toContain('\n      {"id": 73, "type": 3, "splitY": 0.75, "activation": 8, "a": 5.75398651, "b": 0, "timeConstant": 0, "bias": -0.32738235},\n');
+    expect(text).toContain('\n      {"innovation": 2, "from": 2, "to": 8, "weight": -1.35367774, "recurrent": false},\n');
+    expect(text.split('\n').every((l) => l.length <= 130)).toBe(true);
+  });
+
+  it('reports truncation and malformed JSON with line and column', () => {
+    const text = formatGenomeFile(walkerFile());
+    const cut = text.slice(0, 500);
+    const [p] = problemsOf(cut);
+    expect(p).toMatch(/^line \d+, column \d+: truncated JSON/);
+    const broken = text.replace('"version": 1,', '"version": 1,,');
+    expect(problemsOf(broken)[0]).toMatch(/^line 3, column 16: malformed JSON/);
+  });
+
+  it('reports unsupported versions and foreign formats before anything else', () => {
+    const json = JSON.parse(formatGenomeFile(walkerFile()));
+    expect(problemsOf(JSON.stringify({ ...json, version: 2, junk: 1 }))).toEqual(['version: unsupported version 2 (this program reads version 1)']);
+    expect(problemsOf(JSON.stringify({ ...json, format: 'neat-python' }))).toEqual(['format: expected "spider-evolution/genome", found "neat-python"']);
+  });
+
+  it('names every schema problem by path: unknown keys, NaN weights, bad types', () => {
+    const json = JSON.parse(formatGenomeFile(walkerFile()));
+    json.colour = 'red';
+    json.genome.links[3].weight = 'NaN';
+    json.genome.neurons[2].extra = true;
+    json.substrate.links.inputHidden = 1;
+    json.controller.activationsPerStep = 0;
+    expect(problemsOf(JSON.stringify(json))).toEqual([
+      'genome.neurons[2]: Unrecognized key: "extra"',
+      'genome.links[3].weight: Invalid input: expected number, received string',
+      'substrate.links.inputHidden: Invalid input: expected boolean, received number',
+      'controller.activationsPerStep: Too small: expected number to be >=1',
+      '(root): Unrecognized key: "colour"',
+    ]);
+  });
+
+  it('names dangling link ends, duplicate innovations and a CPPN that does not fit', () => {
+    const json = JSON.parse(formatGenomeFile(walkerFile()));
+    json.genome.links[5].to = 4242;
+    json.genome.links[6].innovation = json.genome.links[0].innovation;
+    expect(problemsOf(JSON.stringify(json))).toEqual([
+      'genome.links[5]: link 13 ends at neuron 4242, which does not exist',
+      'genome.links[6]: duplicate innovation 2',
+    ]);
+    const fit = JSON.parse(formatGenomeFile(walkerFile()));
+    fit.substrate.inputs[0] = [0, 0, 0, 1];
+    expect(problemsOf(JSON.stringify(fit))).toEqual(['genome: the CPPN has 7 inputs (bias included); the substrate needs 9']);
+  });
+
+  it('never writes an invalid file', () => {
+    const bad = walkerFile({ seed: -1 });
+    expect(() => formatGenomeFile(bad)).toThrow(/seed/);
+  });
+
+  it('parseAnyGenome tells the two formats apart', () => {
+    expect(parseAnyGenome(walkerText).kind).toBe('multineat');
+    const loaded = parseAnyGenome(formatGenomeFile(walkerFile()));
+    expect(loaded.kind).toBe('genome-file');
+    expect(loaded.genome).toEqual(walker);
+  });
+});
