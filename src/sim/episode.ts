@@ -1,0 +1,345 @@
+/**
+ * The episode: a fresh spider, the unscored preparation (every joint servoed to its rest angle),
+ * then the scored phase at fixed control steps:
+ *
+ *   sensors → controller.act → actuators → spider.setTargets → spider.stepControl → task.step
+ *
+ * An `Episode` is stepped one control step at a time (the app and the switching experiments read
+ * and steer it live, and may swap its controller); `runEpisode` is the loop over it. Everything is
+ * a pure function of (controller, task settings, seed, options): no clock, no Math.random.
+ * A NaN or exploding body, or a controller that throws, ends the episode with a named reason and
+ * the task's worst fitness; nothing here throws once the episode is built.
+ */
+import { LEG_COUNT, SLOT_COUNT } from '../core/layout/body-grid';
+import type { Controller } from '../core/controller';
+import { Rng } from '../core/rng/rng';
+import { outputsToTargets } from './actuators';
+import { SummaryTracker, type EpisodeSummary } from './episode/summary';
+import { TraceRecorder, type EpisodeTrace, type TraceRow } from './episode/trace';
+import { createSpider, type SpiderOptions } from './physics/spider';
+import { DEFAULT_SENSOR_SETTINGS, sternumFrameFromSpawn, writeSensorVector, type SensorSettings, type SternumFrame } from './sensors';
+import { ACTUATED_JOINT_COUNT, type QuatOut, type SpiderSim, type Vec3Out } from './spider-api';
+import { createTask, taskSettings, type TaskSettings, type TaskSettingsInput } from './tasks/registry';
+import type { Task, TaskStepInfo } from './tasks/task';
+
+export type { EpisodeSummary } from './episode/summary';
+export type { EpisodeTrace } from './episode/trace';
+
+/** What the episode needs from the physics beyond SpiderSim (the cannon-es spider has both). */
+export interface EpisodeSpider extends SpiderSim {
+  /** Preparation mode: every joint servoed to its rest angle with the thesis's gentler motor. */
+  setPreparation(on: boolean): void;
+  /**
+   * 1/0 per body (bodyNames order): touched the ground during the last control step. Optional:
+   * without it, a step with vital contact counts as one vital part on the ground.
+   */
+  readGroundContacts?(out: Uint8Array): void;
+}
+
+export interface EpisodeOptions {
+  /** Physics options (mass variant, solver iterations, ...). */
+  spider?: SpiderOptions;
+  sensors?: Partial<SensorSettings>;
+  /** Keep a per-step trace of the scored phase; `bodies` adds every body's pose. */
+  trace?: boolean | { bodies: boolean };
+  /**
+   * Varied start poses: after the preparation, `seconds` more unscored seconds with every actuated
+   * joint driven (by the normal motors) to its rest angle plus a uniform offset in ±jointAngle
+   * radians (clamped to its range), drawn from the episode's seed.
+   */
+  perturbation?: { jointAngle: number; seconds: number } | null;
+  /** Scored seconds, overriding the task's (Infinity for a live session). */
+  seconds?: number;
+  /** Keep going when the task says stop (a live session); the end reason stays 'completed'. */
+  ignoreTaskStop?: boolean;
+  /** Builds the spider (default: the cannon-es spider). */
+  spiderFactory?: (options: SpiderOptions) => EpisodeSpider;
+}
+
+/**
+ * Why an episode ended: it ran its length, the task stopped it (`reason` says why), the body went
+ * NaN or exploded, the controller threw, or the caller stopped it.
+ */
+export type EpisodeEnd = 'completed' | 'task' | 'unhealthy' | 'controller-error' | 'stopped';
+
+export interface EpisodeResult {
+  readonly task: TaskSettings['task'];
+  readonly settings: TaskSettings;
+  readonly seed: number;
+  readonly fitness: number;
+  readonly end: EpisodeEnd;
+  readonly reason: string | null;
+  /** Scored control steps taken. */
+  readonly steps: number;
+  /** Joint outputs that were NaN (treated as 0), summed over the episode. */
+  readonly nanOutputs: number;
+  /** The task's fitness components. */
+  readonly components: Record<string, number>;
+  readonly summary: EpisodeSummary;
+  readonly trace: EpisodeTrace | null;
+}
+
+export type EpisodePhase = 'preparation' | 'perturbation' | 'scored' | 'done';
+
+/** Vital parts (the thesis): abdomen, sternum, head, hip, neck, every trochanter, femur, patella. */
+export function isVitalBodyName(name: string): boolean {
+  return /^(Abdomin|Sternum|Eye|Hip|Neck)$|^(Trochanter|Femur|Patella)[LR][1-4]$/.test(name);
+}
+
+function errorMessage(e: unknown): string {
+  return e instanceof Error ? e.message : String(e);
+}
+
+export class Episode {
+  readonly spider: EpisodeSpider;
+  readonly task: Task;
+  readonly settings: TaskSettings;
+  readonly seed: number;
+  readonly dt: number;
+  /** The last sensor vector, controller outputs and motor targets (read them, do not write). */
+  readonly inputs = new Float64Array(SLOT_COUNT);
+  readonly outputs = new Float64Array(SLOT_COUNT);
+  readonly targets = new Float64Array(ACTUATED_JOINT_COUNT);
+  readonly angles = new Float64Array(ACTUATED_JOINT_COUNT);
+  readonly contacts = new Float64Array(LEG_COUNT);
+  readonly frame: SternumFrame;
+
+  private controllerRef: Controller;
+  private phaseNow: EpisodePhase = 'preparation';
+  private phaseSteps = 0;
+  private scored = 0;
+  private endNow: EpisodeEnd | null = null;
+  private reasonNow: string | null = null;
+  private nanCount = 0;
+  private readonly prepSteps: number;
+  private readonly perturbSteps: number;
+  private readonly scoredSteps: number;
+  private readonly sensorSettings: SensorSettings;
+  private readonly ignoreTaskStop: boolean;
+  private readonly perturbTargets: Float64Array | null;
+  private readonly vitalBody: Uint8Array;
+  private readonly ground: Uint8Array;
+  private readonly poses: Float64Array | null;
+  private readonly summaryTracker: SummaryTracker;
+  private readonly trace: TraceRecorder | null;
+  private readonly info: { -readonly [K in keyof TaskStepInfo]: TaskStepInfo[K] };
+  private readonly q: QuatOut = { x: 0, y: 0, z: 0, w: 1 };
+  private readonly p: Vec3Out = { x: 0, y: 0, z: 0 };
+  private readonly v: Vec3Out = { x: 0, y: 0, z: 0 };
+  private readonly row: { -readonly [K in keyof TraceRow]: TraceRow[K] } = {
+    position: this.p,
+    quaternion: this.q,
+    velocity: this.v,
+    angles: this.angles,
+    targets: this.targets,
+    contacts: this.contacts,
+    vital: false,
+  };
+
+  constructor(controller: Controller, settings: TaskSettingsInput, seed: number, options: EpisodeOptions = {}) {
+    this.settings = taskSettings(settings);
+    if (!Number.isFinite(seed)) throw new Error(`episode seed must be a finite number, got ${seed}`);
+    this.seed = seed;
+    this.controllerRef = controller;
+    this.task = createTask(this.settings);
+    this.spider = (options.spiderFactory ?? createSpider)(options.spider ?? {});
+    this.dt = this.spider.controlDt;
+    this.sensorSettings = { ...DEFAULT_SENSOR_SETTINGS, ...options.sensors };
+    this.ignoreTaskStop = options.ignoreTaskStop ?? false;
+    this.frame = sternumFrameFromSpawn(this.spider.sternumQuaternion(this.q));
+
+    const seconds = options.seconds ?? this.settings.seconds;
+    if (!(seconds > 0)) throw new Error(`episode seconds must be positive, got ${seconds}`);
+    this.prepSteps = Math.round(this.settings.preparationSeconds / this.dt);
+    this.scoredSteps = seconds === Infinity ? Infinity : Math.max(1, Math.round(seconds / this.dt));
+
+    const pert = options.perturbation ?? null;
+    if (pert && !(pert.jointAngle >= 0 && pert.seconds >= 0)) throw new Error('perturbation: jointAngle and seconds must be ≥ 0');
+    this.perturbSteps = pert ? Math.round(pert.seconds / this.dt) : 0;
+    this.perturbTargets = pert ? this.drawPerturbation(pert.jointAngle) : null;
+
+    const names = this.spider.bodyNames;
+    this.vitalBody = Uint8Array.from(names, (n) => (isVitalBodyName(n) ? 1 : 0));
+    this.ground = new Uint8Array(this.spider.bodyCount);
+    const traceOpt = options.trace ?? false;
+    const withBodies = typeof traceOpt === 'object' && traceOpt.bodies;
+    if (traceOpt && this.scoredSteps === Infinity) throw new Error('a trace needs a finite episode length');
+    this.trace = traceOpt ? new TraceRecorder(this.scoredSteps, this.dt, this.spider.bodyCount, withBodies) : null;
+    this.poses = withBodies ? new Float64Array(7 * this.spider.bodyCount) : null;
+    this.summaryTracker = new SummaryTracker(this.frame);
+    this.info = { step: 0, time: 0, dt: this.dt, anglesBefore: this.angles, targets: this.targets, vitalContact: false, vitalParts: 0 };
+    if (this.prepSteps === 0) this.enterNextPhase();
+    else this.spider.setPreparation(true);
+  }
+
+  get controller(): Controller {
+    return this.controllerRef;
+  }
+  get phase(): EpisodePhase {
+    return this.phaseNow;
+  }
+  get done(): boolean {
+    return this.phaseNow === 'done';
+  }
+  /** Scored control steps taken. */
+  get scoredStepCount(): number {
+    return this.scored;
+  }
+  /** Scored seconds elapsed. */
+  get scoredTime(): number {
+    return this.scored * this.dt;
+  }
+
+  /** Swaps the controller (switching); `reset` clears the incoming controller's state first. */
+  setController(controller: Controller, reset = true): void {
+    if (reset) controller.reset();
+    this.controllerRef = controller;
+  }
+
+  /** Ends the episode now (a live session's reset); the result reports 'stopped'. */
+  stop(reason = 'stopped by the caller'): void {
+    if (!this.done) this.finish('stopped', reason);
+  }
+
+  /** Advances one control step of whatever phase is running; false once the episode is done. */
+  step(): boolean {
+    if (this.phaseNow === 'done') return false;
+    if (this.phaseNow === 'scored') return this.scoredStep();
+    if (this.phaseNow === 'perturbation') this.spider.setTargets(this.perturbTargets!);
+    this.spider.stepControl();
+    const health = this.spider.health();
+    if (health !== null) {
+      this.finish('unhealthy', `${this.phaseNow}: ${health}`);
+      return false;
+    }
+    this.phaseSteps++;
+    const length = this.phaseNow === 'preparation' ? this.prepSteps : this.perturbSteps;
+    if (this.phaseSteps >= length) this.enterNextPhase();
+    return true;
+  }
+
+  /** Steps to the end and returns the result. */
+  run(): EpisodeResult {
+    while (this.step());
+    return this.result();
+  }
+
+  result(): EpisodeResult {
+    const failed = this.endNow === 'unhealthy' || this.endNow === 'controller-error';
+    const fitness = failed ? this.task.worstFitness : this.task.fitness();
+    return {
+      task: this.settings.task,
+      settings: this.settings,
+      seed: this.seed,
+      fitness,
+      end: this.endNow ?? 'stopped',
+      reason: this.reasonNow,
+      steps: this.scored,
+      nanOutputs: this.nanCount,
+      components: this.task.summary(),
+      summary: this.summaryTracker.result(fitness),
+      trace: this.trace ? this.trace.result() : null,
+    };
+  }
+
+  private drawPerturbation(jointAngle: number): Float64Array {
+    const rng = new Rng(this.seed);
+    const s = this.spider;
+    const out = new Float64Array(ACTUATED_JOINT_COUNT);
+    for (let j = 0; j < ACTUATED_JOINT_COUNT; j++) {
+      const a = s.restAngles[j]! + rng.uniform(-jointAngle, jointAngle);
+      out[j] = Math.min(s.upperLimits[j]!, Math.max(s.lowerLimits[j]!, a));
+    }
+    return out;
+  }
+
+  private enterNextPhase(): void {
+    this.phaseSteps = 0;
+    if (this.phaseNow === 'preparation') {
+      this.spider.setPreparation(false);
+      this.phaseNow = 'perturbation';
+      if (this.perturbSteps > 0) return;
+    }
+    this.phaseNow = 'scored';
+    this.spider.sternumPosition(this.p);
+    this.summaryTracker.begin(this.p);
+    this.task.begin(this.spider);
+    try {
+      this.controllerRef.reset();
+    } catch (e) {
+      this.finish('controller-error', `reset: ${errorMessage(e)}`);
+    }
+  }
+
+  private scoredStep(): boolean {
+    const s = this.spider;
+    const k = this.scored;
+    const t = k * this.dt;
+    s.readAngles(this.angles);
+    s.readFootContacts(this.contacts);
+    s.sternumQuaternion(this.q);
+    writeSensorVector(this.inputs, this.angles, this.contacts, this.q, t, s.lowerLimits, s.upperLimits, this.sensorSettings, this.frame);
+    try {
+      this.controllerRef.act(this.inputs, t, this.outputs);
+    } catch (e) {
+      this.finish('controller-error', errorMessage(e));
+      return false;
+    }
+    this.nanCount += outputsToTargets(this.outputs, s.lowerLimits, s.upperLimits, this.targets);
+    s.setTargets(this.targets);
+    s.stepControl();
+    const health = s.health();
+    if (health !== null) {
+      this.finish('unhealthy', health);
+      return false;
+    }
+    this.scored = k + 1;
+    const time = this.scored * this.dt;
+    const info = this.info;
+    info.step = k;
+    info.time = time;
+    info.vitalContact = s.vitalContact();
+    info.vitalParts = info.vitalContact ? this.countVitalParts() : 0;
+    const verdict = this.task.step(s, info);
+
+    s.sternumPosition(this.p);
+    s.sternumQuaternion(this.q);
+    this.summaryTracker.record(time, this.dt, this.p, this.q, info.vitalContact);
+    if (this.trace) {
+      s.sternumVelocity(this.v);
+      s.readAngles(this.angles);
+      s.readFootContacts(this.contacts);
+      if (this.poses) s.readBodyPoses(this.poses);
+      this.row.vital = info.vitalContact;
+      this.trace.record(time, this.row, this.poses);
+    }
+    if (verdict === 'stop' && !this.ignoreTaskStop) this.finish('task', this.task.stopReason ?? 'stopped by the task');
+    else if (this.scored >= this.scoredSteps) this.finish('completed', null);
+    return !this.done;
+  }
+
+  private countVitalParts(): number {
+    const s = this.spider;
+    if (!s.readGroundContacts) return 1;
+    s.readGroundContacts(this.ground);
+    let n = 0;
+    for (let i = 0; i < this.ground.length; i++) if (this.ground[i] && this.vitalBody[i]) n++;
+    return Math.max(1, n);
+  }
+
+  private finish(end: EpisodeEnd, reason: string | null): void {
+    this.endNow = end;
+    this.reasonNow = reason;
+    this.phaseNow = 'done';
+  }
+}
+
+/** Runs one whole episode: a pure, deterministic function of its arguments. */
+export function runEpisode(
+  controller: Controller,
+  settings: TaskSettingsInput,
+  seed: number,
+  options: EpisodeOptions = {},
+): EpisodeResult {
+  return new Episode(controller, settings, seed, options).run();
+}
