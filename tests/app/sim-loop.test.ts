@@ -105,3 +105,49 @@ describe('SimLoop', () => {
     expect(t.steps).toBeLessThanOrEqual(480);
   });
 });
+
+describe('SimLoop step budget', () => {
+  it('stops stepping once a frame has used its budget and drops the rest', () => {
+    let clock = 0;
+    const t = {
+      controlDt: 1 / 60,
+      steps: 0,
+      step() {
+        this.steps++;
+        clock += 3; // each step "takes" 3 ms
+      },
+    };
+    const loop = new SimLoop(t, { maxStepsPerFrame: 100, maxFrameDt: 1, stepBudgetMs: 10, stepBudgetFraction: 0, now: () => clock });
+    loop.play();
+    // Owed 30 steps; after 4 steps (12 ms > 10 ms) the frame gives up.
+    expect(loop.advance(0.5)).toBe(4);
+    expect(loop.droppedSteps).toBe(26);
+    // The dropped debt is gone: the next 1/60 s frame owes one step.
+    expect(loop.advance(1 / 60)).toBe(1);
+  });
+
+  it('lets stepping use a fraction of a long frame', () => {
+    let clock = 0;
+    const t = {
+      controlDt: 1 / 60,
+      steps: 0,
+      step() {
+        this.steps++;
+        clock += 3;
+      },
+    };
+    // A 0.5 s frame: budget max(10, 0.5 · 500) = 250 ms, enough for all 30 steps (90 ms).
+    const loop = new SimLoop(t, { maxStepsPerFrame: 100, maxFrameDt: 1, stepBudgetMs: 10, stepBudgetFraction: 0.5, now: () => clock });
+    loop.play();
+    expect(loop.advance(0.5)).toBe(30);
+    expect(loop.droppedSteps).toBe(0);
+    expect(() => new SimLoop(t, { stepBudgetFraction: 1 })).toThrow(/\[0, 1\)/);
+  });
+
+  it('without a clock there is no budget', () => {
+    const t = counter();
+    const loop = new SimLoop(t, { maxStepsPerFrame: 100, maxFrameDt: 1 });
+    loop.play();
+    expect(loop.advance(0.5)).toBe(30);
+  });
+});

@@ -1,0 +1,66 @@
+/**
+ * Browser entry point: builds the sandbox session, the 3D scene, the panel and the test hook, and
+ * runs the frame loop. Each frame: the fixed-step loop catches the simulation up with wall time,
+ * then the scene draws whatever poses the simulation has now.
+ */
+import './style.css';
+import { AppCore } from './app-core';
+import { startFrameLoop } from './frame-loop';
+import { createPanel } from './panel';
+import { createSandboxSession } from './sandbox-session';
+import { createSpiderScene } from './scene/spider-scene';
+import { createTestHook, installTestHook } from './test-hook';
+
+function start(): void {
+  const container = document.getElementById('stage');
+  if (!container) throw new Error('index.html has no #stage element');
+
+  const sandbox = createSandboxSession();
+  const core = new AppCore('sandbox', sandbox.session, { now: () => performance.now() });
+  const scene = createSpiderScene(container, sandbox.bodies);
+  const panel = createPanel(core, {
+    getFollow: () => scene.camera.follow,
+    setFollow: (on) => {
+      scene.camera.follow = on;
+    },
+    afterReset: () => scene.jumpTo(core.sternum),
+  });
+
+  const frameCallbacks: (() => void)[] = [];
+  installTestHook(createTestHook(core, (cb) => frameCallbacks.push(cb)));
+
+  const poses = new Float64Array(core.current.bodyCount * 7);
+  let lastSession = core.current;
+  startFrameLoop((wallTime, wallDt) => {
+    const t0 = performance.now();
+    core.frame(wallTime, wallDt);
+    const session = core.current;
+    if (session !== lastSession) {
+      lastSession = session;
+      scene.jumpTo(core.sternum);
+    }
+    session.readBodyPoses(poses);
+    scene.draw(poses, core.sternum, wallDt);
+    panel.update(wallDt);
+    core.frames.record(performance.now() - t0);
+    for (const cb of frameCallbacks) cb();
+  });
+
+  core.play();
+}
+
+function showError(error: unknown): void {
+  const el = document.getElementById('error');
+  const message = error instanceof Error ? error.message : String(error);
+  if (el) {
+    el.textContent = `The app could not start:\n${message}`;
+    el.hidden = false;
+  }
+  console.error(error);
+}
+
+try {
+  start();
+} catch (error) {
+  showError(error);
+}

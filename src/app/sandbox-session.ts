@@ -1,0 +1,119 @@
+/**
+ * The sandbox: one spider under a scripted controller (rest pose or sine gait), running for as
+ * long as the user watches. It is an open-ended live Episode (src/sim/episode.ts): the episode's
+ * preparation second first, then the controller, scored by the walk task only for read-outs.
+ * Switching controller keeps the spider where it is; reset builds a fresh spider.
+ */
+import type { Controller } from '../core/controller';
+import { Episode } from '../sim/episode';
+import { RestPoseController } from '../sim/gaits/rest-pose';
+import { SineGaitController } from '../sim/gaits/sine-gait';
+import { createSpider, type SpiderOptions, type SpiderPhysics } from '../sim/physics/spider';
+import type { Vec3Out } from '../sim/spider-api';
+import type { JointRanges } from '../sim/actuators';
+import type { BodyVisual } from './scene/body-visual';
+import { visualsFromMorphology } from './scene/morphology-visuals';
+import type { SimSession } from './session';
+
+/** The scripted controllers the sandbox offers, by id (the panel shows friendlier labels). */
+const CONTROLLERS: Record<string, (joints: JointRanges) => Controller> = {
+  rest: (joints) => new RestPoseController(joints),
+  sine: (joints) => new SineGaitController(joints),
+};
+export const SANDBOX_CONTROLLERS: readonly string[] = Object.keys(CONTROLLERS);
+
+/** Fixed: the sandbox is deterministic, so a reset replays the same run. */
+const SANDBOX_SEED = 1;
+
+export interface SandboxOptions {
+  controller?: string;
+  spider?: SpiderOptions;
+}
+
+function controllerFor(name: string, joints: JointRanges): Controller {
+  const make = CONTROLLERS[name];
+  if (!make) throw new Error(`unknown controller '${name}'; known: ${SANDBOX_CONTROLLERS.join(', ')}`);
+  return make(joints);
+}
+
+class SandboxSession implements SimSession {
+  readonly controllerNames = SANDBOX_CONTROLLERS;
+  private episode!: Episode;
+  private physics!: SpiderPhysics;
+  private name: string;
+  private failure: string | null = null;
+
+  constructor(private readonly options: SandboxOptions) {
+    this.name = options.controller ?? 'sine';
+    if (!CONTROLLERS[this.name]) this.name = SANDBOX_CONTROLLERS[0]!;
+    this.build();
+  }
+
+  get controlDt(): number {
+    return this.episode.dt;
+  }
+  get time(): number {
+    return this.episode.spider.time;
+  }
+  get controllerName(): string {
+    return this.name;
+  }
+  get bodyCount(): number {
+    return this.episode.spider.bodyCount;
+  }
+  /** The current spider's rig (shapes for the renderer). */
+  get morphology(): SpiderPhysics['morphology'] {
+    return this.physics.morphology;
+  }
+  /** The episode's phase: 'preparation' for the first second, then 'scored'. */
+  get phase(): string {
+    return this.episode.phase;
+  }
+
+  step(): void {
+    if (this.failure !== null) return;
+    if (!this.episode.step()) {
+      const r = this.episode.result();
+      this.failure = `${r.end}${r.reason ? `: ${r.reason}` : ''}`;
+    }
+  }
+  readBodyPoses(out: Float64Array): void {
+    this.episode.spider.readBodyPoses(out);
+  }
+  sternumPosition(out: Vec3Out): Vec3Out {
+    return this.episode.spider.sternumPosition(out);
+  }
+  health(): string | null {
+    return this.failure;
+  }
+  setController(name: string): void {
+    const controller = controllerFor(name, this.episode.spider);
+    this.episode.setController(controller);
+    this.name = name;
+  }
+  reset(): void {
+    this.build();
+  }
+
+  private build(): void {
+    const spider = createSpider(this.options.spider ?? {});
+    this.physics = spider;
+    this.episode = new Episode(controllerFor(this.name, spider), { task: 'walk' }, SANDBOX_SEED, {
+      seconds: Infinity,
+      ignoreTaskStop: true,
+      spiderFactory: () => spider,
+    });
+    this.failure = null;
+  }
+}
+
+export interface Sandbox {
+  readonly session: SimSession;
+  /** Shapes of the session's bodies, in the order readBodyPoses writes them. */
+  readonly bodies: BodyVisual[];
+}
+
+export function createSandboxSession(options: SandboxOptions = {}): Sandbox {
+  const session = new SandboxSession(options);
+  return { session, bodies: visualsFromMorphology(session.morphology) };
+}
