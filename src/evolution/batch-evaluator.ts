@@ -12,11 +12,16 @@ export interface JobBase {
 /** A failed evaluation keeps its reason; the caller turns it into the task's worst fitness. */
 export type Outcome<Result> = { readonly ok: true; readonly result: Result } | { readonly ok: false; readonly reason: string };
 
-export interface EvaluateOptions {
+export interface EvaluateOptions<Result = unknown> {
   /** Aborting rejects the batch with `signal.reason` and stops its running evaluations. */
   readonly signal?: AbortSignal;
   /** Called with (0, total) at the start and after every finished job, failures included. */
   readonly onProgress?: (done: number, total: number) => void;
+  /**
+   * Called with each outcome as it arrives (in completion order, which varies from run to run):
+   * for live displays, and to keep finished work across an abort (re-submit only the rest).
+   */
+  readonly onOutcome?: (id: number, outcome: Outcome<Result>) => void;
 }
 
 export interface BatchEvaluator<Job extends JobBase, Result> {
@@ -25,7 +30,7 @@ export interface BatchEvaluator<Job extends JobBase, Result> {
    * (never in completion order, so iterating it is deterministic). Rejects only on abort, close,
    * or a broken setup (duplicate ids, a worker that cannot start) — never for a failed evaluation.
    */
-  evaluate(jobs: readonly Job[], opts?: EvaluateOptions): Promise<Map<number, Outcome<Result>>>;
+  evaluate(jobs: readonly Job[], opts?: EvaluateOptions<Result>): Promise<Map<number, Outcome<Result>>>;
   /** Releases workers; pending batches reject; later calls to evaluate reject. */
   close(): Promise<void>;
 }

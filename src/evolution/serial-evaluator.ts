@@ -35,10 +35,10 @@ export class SerialEvaluator<Job extends JobBase, Result> implements BatchEvalua
     );
   }
 
-  async evaluate(jobs: readonly Job[], opts: EvaluateOptions = {}): Promise<Map<number, Outcome<Result>>> {
+  async evaluate(jobs: readonly Job[], opts: EvaluateOptions<Result> = {}): Promise<Map<number, Outcome<Result>>> {
     if (this.closed) throw new Error('evaluate: the evaluator is closed');
     assertUniqueIds(jobs);
-    const { signal, onProgress } = opts;
+    const { signal, onProgress, onOutcome } = opts;
     const outcomes = new Map<number, Outcome<Result>>();
     this.ready ??= Promise.resolve().then(() => this.setup?.());
     await this.ready;
@@ -46,11 +46,14 @@ export class SerialEvaluator<Job extends JobBase, Result> implements BatchEvalua
     for (const job of jobs) {
       if (signal?.aborted) throw abortReason(signal);
       if (this.closed) throw new Error('evaluate: the evaluator was closed during the batch');
+      let outcome: Outcome<Result>;
       try {
-        outcomes.set(job.id, { ok: true, result: await this.evaluateOne(job) });
+        outcome = { ok: true, result: await this.evaluateOne(job) };
       } catch (err) {
-        outcomes.set(job.id, { ok: false, reason: errorReason(err) });
+        outcome = { ok: false, reason: errorReason(err) };
       }
+      outcomes.set(job.id, outcome);
+      onOutcome?.(job.id, outcome);
       onProgress?.(outcomes.size, jobs.length);
     }
     return outcomes;

@@ -31,7 +31,8 @@ export interface WorkerPoolOptions<Context> {
 interface Batch<Job extends JobBase, Result> {
   readonly jobs: readonly Job[];
   readonly outcomes: Map<number, Outcome<Result>>;
-  readonly onProgress: ((done: number, total: number) => void) | undefined;
+  readonly onProgress: EvaluateOptions<Result>['onProgress'];
+  readonly onOutcome: EvaluateOptions<Result>['onOutcome'];
   readonly resolve: (outcomes: Map<number, Outcome<Result>>) => void;
   readonly reject: (err: unknown) => void;
   readonly detach: () => void;
@@ -104,14 +105,14 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
     return this.slots.length;
   }
 
-  evaluate(jobs: readonly Job[], opts: EvaluateOptions = {}): Promise<Map<number, Outcome<Result>>> {
+  evaluate(jobs: readonly Job[], opts: EvaluateOptions<Result> = {}): Promise<Map<number, Outcome<Result>>> {
     if (this.broken !== null) return Promise.reject(new Error(`evaluate: ${this.broken}`));
     try {
       assertUniqueIds(jobs);
     } catch (err) {
       return Promise.reject(err);
     }
-    const { signal, onProgress } = opts;
+    const { signal, onProgress, onOutcome } = opts;
     if (signal?.aborted) return Promise.reject(abortReason(signal));
     return new Promise((resolve, reject) => {
       const onAbort = (): void => this.abortBatch(batch, abortReason(signal!));
@@ -119,6 +120,7 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
         jobs,
         outcomes: new Map(),
         onProgress,
+        onOutcome,
         resolve,
         reject,
         detach: () => signal?.removeEventListener('abort', onAbort),
@@ -126,7 +128,7 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
       };
       signal?.addEventListener('abort', onAbort, { once: true });
       this.batches.add(batch);
-      onProgress?.(0, jobs.length);
+      onProgress?.(0, jobs.length); // a throw here rejects this promise before any job is queued
       for (const job of jobs) this.queue.push({ batch, job, failures: 0 });
       if (jobs.length === 0) this.finishIfDone(batch);
       this.dispatch();
@@ -255,7 +257,13 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
     const batch = task.batch;
     if (batch.settled) return;
     batch.outcomes.set(task.job.id, outcome);
-    batch.onProgress?.(batch.outcomes.size, batch.jobs.length);
+    try {
+      batch.onOutcome?.(task.job.id, outcome);
+      batch.onProgress?.(batch.outcomes.size, batch.jobs.length);
+    } catch (err) {
+      this.abortBatch(batch, err); // a throwing callback ends its batch, not the pool
+      return;
+    }
     this.finishIfDone(batch);
   }
 

@@ -8,7 +8,9 @@ describe('SerialEvaluator', () => {
   it('runs a job handler in-process, keyed by id in job order, with progress', async () => {
     const evaluator = SerialEvaluator.forHandler(probe, { offset: 0.5 });
     const progress: string[] = [];
-    const out = await evaluator.evaluate(jobs, { onProgress: (d, n) => progress.push(`${d}/${n}`) });
+    const streamed: number[] = [];
+    const out = await evaluator.evaluate(jobs, { onProgress: (d, n) => progress.push(`${d}/${n}`), onOutcome: (id) => streamed.push(id) });
+    expect(streamed).toEqual([5, 9, 2]);
     expect([...out.keys()]).toEqual([5, 9, 2]);
     for (const job of jobs) {
       const trace = new Float64Array(probe.TRACE_LENGTH);

@@ -158,20 +158,36 @@ describe('WorkerPool (in-process workers)', () => {
     expect(await pool.evaluate(clean)).toEqual(await serialReference(clean));
   });
 
-  it('aborts a batch (rejecting with the reason), then evaluates the next batch in full', async () => {
+  it('aborts a batch (rejecting with the reason); finished outcomes kept via onOutcome complete the rest', async () => {
     const pool = makePool(2);
     const controller = new AbortController();
-    const jobs = makeJobs(10, { 109: 'hang' });
+    const jobs = makeJobs(10);
+    const kept = new Map<number, Outcome<probe.ProbeResult>>();
     const batch = pool.evaluate(jobs, {
       signal: controller.signal,
+      onOutcome: (id, outcome) => kept.set(id, outcome),
       onProgress: (done) => {
         if (done === 3) controller.abort(new Error('paused'));
       },
     });
     await expect(batch).rejects.toThrow('paused');
+    expect(kept.size).toBe(3);
     await expect(pool.evaluate(jobs, { signal: controller.signal })).rejects.toThrow('paused');
-    const clean = makeJobs(10);
-    expect(await pool.evaluate(clean)).toEqual(await serialReference(clean));
+    const rest = await pool.evaluate(jobs.filter((j) => !kept.has(j.id)));
+    const expected = await serialReference(jobs);
+    for (const job of jobs) expect(kept.get(job.id) ?? rest.get(job.id)).toEqual(expected.get(job.id));
+  });
+
+  it('ends only its own batch when a callback throws', async () => {
+    const pool = makePool(2);
+    const failing = pool.evaluate(makeJobs(6), {
+      onProgress: (done) => {
+        if (done === 2) throw new Error('progress bar broke');
+      },
+    });
+    await expect(failing).rejects.toThrow('progress bar broke');
+    const jobs = makeJobs(4);
+    expect(await pool.evaluate(jobs)).toEqual(await serialReference(jobs));
   });
 
   it('rejects pending batches on close, and evaluate after close', async () => {
