@@ -26,6 +26,7 @@ export const SANDBOX_CONTROLLERS: readonly string[] = Object.keys(CONTROLLERS);
 const SANDBOX_SEED = 1;
 
 export interface SandboxOptions {
+  /** Which controller starts (default 'sine', so the first thing one sees is the spider moving). */
   controller?: string;
   spider?: SpiderOptions;
 }
@@ -45,8 +46,7 @@ class SandboxSession implements SimSession {
 
   constructor(private readonly options: SandboxOptions) {
     this.name = options.controller ?? 'sine';
-    if (!CONTROLLERS[this.name]) this.name = SANDBOX_CONTROLLERS[0]!;
-    this.build();
+    this.build(); // throws on an unknown controller name
   }
 
   get controlDt(): number {
