@@ -13,6 +13,8 @@
  * - Cyclic CPPN (any cycle, self-loops included, as MultiNEAT's HasLoops): MultiNEAT cannot take a
  *   depth and activates it synchronously 8 times from a flushed state per query; so do we
  *   (`cyclicActivations`).
+ * - `fixedActivations` emulates a fixed count for every query instead (MultiNEAT 0.12 exactly
+ *   with `multineatActivations`, the library version the thesis pinned with 8).
  *
  * `evaluate` allocates nothing.
  */
@@ -25,6 +27,12 @@ export const MULTINEAT_LOOPED_ACTIVATIONS = 8;
 export interface CppnOptions {
   /** Synchronous activations per query for a cyclic CPPN (default 8, as MultiNEAT). */
   cyclicActivations?: number;
+  /**
+   * Emulation: run every query as this many synchronous activations from a flushed state,
+   * acyclic or not, instead of settling. `multineatActivations` reproduces MultiNEAT 0.12
+   * exactly (its two depth corners included); 8 reproduces the library the thesis pinned.
+   */
+  fixedActivations?: number;
 }
 
 export interface CppnNetwork {
@@ -34,10 +42,14 @@ export interface CppnNetwork {
   readonly outputCount: number;
   readonly acyclic: boolean;
   /**
-   * MultiNEAT's depth (longest input→output path; 1 without hidden neurons) when acyclic, else
-   * the synchronous activations used per query.
+   * MultiNEAT's depth (longest path in links from an output back to an input, bias or input-less
+   * neuron; 1 without hidden neurons; 0 if no output has an incoming link); 0 when cyclic.
    */
   readonly depth: number;
+  /** What MultiNEAT 0.12 runs per query: `depth` synchronous activations, or 8 when cyclic. */
+  readonly multineatActivations: number;
+  /** What `evaluate` runs: 'settled' (one topological pass) or that many synchronous activations. */
+  readonly activations: 'settled' | number;
   /**
    * inputs[k] is the value of the k-th input/bias neuron (a bias neuron always outputs 1,
    * whatever is written); outputs[k] receives the k-th output neuron's value.
@@ -185,6 +197,8 @@ function feedingOrder(g: Graph): number[] {
 class CompiledCppn implements CppnNetwork {
   readonly inputCount: number;
   readonly outputCount: number;
+  readonly multineatActivations: number;
+  private readonly passes: number;
   private readonly values: Float64Array;
   private readonly sums: Float64Array;
   private readonly inIdx: Int32Array;
@@ -205,7 +219,10 @@ class CompiledCppn implements CppnNetwork {
     nodes: number[],
     readonly acyclic: boolean,
     readonly depth: number,
+    readonly activations: 'settled' | number,
   ) {
+    this.multineatActivations = acyclic ? depth : MULTINEAT_LOOPED_ACTIVATIONS;
+    this.passes = activations === 'settled' ? -1 : activations;
     this.inputCount = g.inputs.length;
     this.outputCount = g.outputs.length;
     this.values = new Float64Array(g.n);
@@ -243,9 +260,10 @@ class CompiledCppn implements CppnNetwork {
     const values = this.values;
     const { node, act, a, b, start, src, w } = this;
     const m = node.length;
-    if (!this.acyclic) values.fill(0); // MultiNEAT flushes before every query
+    const passes = this.passes;
+    if (passes >= 0) values.fill(0); // MultiNEAT flushes before every query
     for (let k = 0; k < this.inIdx.length; k++) values[this.inIdx[k]!] = this.inBias[k] ? 1 : inputs[k]!;
-    if (this.acyclic) {
+    if (passes < 0) {
       for (let k = 0; k < m; k++) {
         let sum = 0;
         for (let e = start[k]!, end = start[k + 1]!; e < end; e++) sum += values[src[e]!]! * w[e]!;
@@ -253,7 +271,7 @@ class CompiledCppn implements CppnNetwork {
       }
     } else {
       const sums = this.sums;
-      for (let pass = 0; pass < this.depth; pass++) {
+      for (let pass = 0; pass < passes; pass++) {
         for (let k = 0; k < m; k++) {
           let sum = 0;
           for (let e = start[k]!, end = start[k + 1]!; e < end; e++) sum += values[src[e]!]! * w[e]!;
@@ -270,16 +288,21 @@ class CompiledCppn implements CppnNetwork {
 /** Compiles a genome into a CPPN evaluator; throws on duplicate neuron ids or dangling links. */
 export function compileCppn(genome: GenomeData, options: CppnOptions = {}): CppnNetwork {
   const cyclicActivations = options.cyclicActivations ?? MULTINEAT_LOOPED_ACTIVATIONS;
+  const fixed = options.fixedActivations;
   if (!Number.isInteger(cyclicActivations) || cyclicActivations < 1) {
     throw new Error(`cyclicActivations must be a positive integer, got ${cyclicActivations}`);
   }
+  // 0 is legal: MultiNEAT's depth is 0 when no output has an incoming link
+  if (fixed !== undefined && (!Number.isInteger(fixed) || fixed < 0)) {
+    throw new Error(`fixedActivations must be a non-negative integer, got ${fixed}`);
+  }
   const g = buildGraph(genome);
   if (g.outputs.length === 0) throw new Error(`CPPN genome ${genome.id} has no output neuron`);
-  if (hasCycle(genome, g)) {
-    // every non-input neuron, in gene order, activated synchronously
-    const nodes: number[] = [];
-    for (let v = 0; v < g.n; v++) if (!g.isInput[v]) nodes.push(v);
-    return new CompiledCppn(genome, g, nodes, false, cyclicActivations);
-  }
-  return new CompiledCppn(genome, g, feedingOrder(g), true, multineatDepth(genome));
+  const acyclic = !hasCycle(genome, g);
+  const depth = acyclic ? multineatDepth(genome) : 0;
+  if (acyclic && fixed === undefined) return new CompiledCppn(genome, g, feedingOrder(g), true, depth, 'settled');
+  // synchronous: every non-input neuron, in gene order
+  const nodes: number[] = [];
+  for (let v = 0; v < g.n; v++) if (!g.isInput[v]) nodes.push(v);
+  return new CompiledCppn(genome, g, nodes, acyclic, depth, fixed ?? cyclicActivations);
 }

@@ -57,6 +57,11 @@ describe('compileCppn', () => {
       expect(run(genome, x)).toEqual(settled);
       const atDepth = slow.query(x, multineatDepth(genome));
       if (atDepth.some((v, i) => v !== settled[i])) shortByDepth++;
+      // the emulation option reproduces MultiNEAT's own count exactly
+      const emulated = compileCppn(genome, { fixedActivations: compileCppn(genome).multineatActivations });
+      const out = new Float64Array(2);
+      emulated.evaluate(Float64Array.from(x), out);
+      expect([...out]).toEqual(atDepth);
     }
     expect(shortByDepth).toBeGreaterThan(0); // the case this test is about did occur
   });
@@ -84,7 +89,8 @@ describe('compileCppn', () => {
       });
       const cppn = compileCppn(genome);
       expect(cppn.acyclic).toBe(false);
-      expect(cppn.depth).toBe(8);
+      expect(cppn.activations).toBe(8);
+      expect(cppn.multineatActivations).toBe(8);
       const slow = new SlowMultineatNet(genome);
       const out = new Float64Array(2);
       for (let q = 0; q < 4; q++) {

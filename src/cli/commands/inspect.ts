@@ -1,0 +1,111 @@
+/**
+ * `npm run cli -- inspect FILE [--substrate FILE] [--json]`: decodes a genome onto its substrate
+ * and describes the network. FILE is a genome file (JSON, carries its substrate) or a MultiNEAT
+ * genome text file (decoded onto the thesis substrate with the walker's settings unless
+ * --substrate names a MultiNEAT substrate dump, a substrate JSON or a genome file to take it from).
+ * The CPPN is settled fully; --cppn-activations N instead runs N synchronous activations per
+ * query (8 emulates the MultiNEAT version the thesis pinned).
+ */
+import { readFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { compileCppn } from '../../core/cppn/cppn-network';
+import { GenomeFileError } from '../../core/genome-io/errors';
+import { parseGenomeFile } from '../../core/genome-io/genome-file';
+import { substrateSchema } from '../../core/genome-io/genome-file-schema';
+import { parseAnyGenome } from '../../core/genome-io/load-genome';
+import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrate';
+import { SubstrateDecoder } from '../../core/hyperneat/decode';
+import { networkStats } from '../../core/hyperneat/network-stats';
+import { THESIS_SUBSTRATE, substrateProblems, type Substrate } from '../../core/hyperneat/substrate';
+
+const USAGE = 'usage: npm run cli -- inspect FILE [--substrate FILE] [--cppn-activations N] [--json]';
+
+function readText(path: string): string {
+  try {
+    return readFileSync(path, 'utf8');
+  } catch (err) {
+    throw new Error(`cannot read ${path}: ${(err as NodeJS.ErrnoException).code ?? (err as Error).message}`);
+  }
+}
+
+/** A MultiNEAT substrate dump, a substrate JSON object, or the substrate of a genome file. */
+export function loadSubstrate(path: string): Substrate {
+  const text = readText(path);
+  if (!text.trimStart().startsWith('{')) return parseMultineatSubstrate(text, path);
+  const json: unknown = JSON.parse(text);
+  if ((json as { format?: unknown }).format !== undefined) return parseGenomeFile(text, path).substrate;
+  const parsed = substrateSchema.safeParse(json);
+  if (!parsed.success) throw new GenomeFileError(path, parsed.error.issues.map((i) => `${i.path.join('.') || '(root)'}: ${i.message}`));
+  const problems = substrateProblems(parsed.data);
+  if (problems.length > 0) throw new GenomeFileError(path, problems);
+  return parsed.data;
+}
+
+export async function run(argv: string[]): Promise<number> {
+  let parsed;
+  try {
+    parsed = parseArgs({
+      args: argv,
+      strict: true,
+      allowPositionals: true,
+      options: {
+        substrate: { type: 'string' },
+        'cppn-activations': { type: 'string' },
+        json: { type: 'boolean', default: false },
+        help: { type: 'boolean', short: 'h', default: false },
+      },
+    });
+  } catch (err) {
+    process.stderr.write(`inspect: ${(err as Error).message}\n${USAGE}\n`);
+    return 2;
+  }
+  const { values, positionals } = parsed;
+  if (values.help) {
+    process.stdout.write(`${USAGE}\n`);
+    return 0;
+  }
+  if (positionals.length !== 1) {
+    process.stderr.write(`inspect: expected one genome FILE, got ${positionals.length}\n${USAGE}\n`);
+    return 2;
+  }
+  const path = positionals[0]!;
+  try {
+    const loaded = parseAnyGenome(readText(path), path);
+    const substrate = values.substrate ? loadSubstrate(values.substrate) : loaded.kind === 'genome-file' ? loaded.substrate : THESIS_SUBSTRATE;
+    const fixed = values['cppn-activations'];
+    if (fixed !== undefined && !/^\d+$/.test(fixed)) throw new Error(`--cppn-activations must be a non-negative integer, got '${fixed}'`);
+    const cppn = compileCppn(loaded.genome, fixed === undefined ? {} : { fixedActivations: Number(fixed) });
+    const net = new SubstrateDecoder(substrate).decodeCppn(cppn);
+    const report = {
+      ...networkStats(net, substrate),
+      cppn: {
+        neurons: loaded.genome.neurons.length,
+        links: loaded.genome.links.length,
+        acyclic: cppn.acyclic,
+        depth: cppn.depth,
+        activations_per_query: cppn.activations,
+      },
+      genome_id: loaded.genome.id,
+      format: loaded.kind,
+    };
+    if (values.json) {
+      process.stdout.write(`${JSON.stringify(report)}\n`);
+    } else {
+      const { neurons: n, connections_by_class: c } = report;
+      process.stdout.write(
+        `${path}: genome ${report.genome_id} (${report.format}), CPPN ${report.cppn.neurons} neurons, ${report.cppn.links} links, ` +
+          `${cppn.acyclic ? `depth ${cppn.depth}` : 'cyclic'}, ${cppn.activations === 'settled' ? 'settled' : `${cppn.activations} activations`} per query\n` +
+          `substrate: ${n.input} inputs, ${n.hidden} hidden, ${n.output} outputs\n` +
+          `connections: ${report.connections_total}\n` +
+          Object.entries(c)
+            .map(([k, v]) => `  ${k.padEnd(14)} ${v}`)
+            .join('\n') +
+          '\n',
+      );
+    }
+    return 0;
+  } catch (err) {
+    process.stderr.write(`inspect: ${(err as Error).message}\n`);
+    return 1;
+  }
+}
