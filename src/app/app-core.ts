@@ -38,7 +38,7 @@ export interface PerfState {
 }
 
 export class AppCore {
-  readonly mode: AppMode;
+  private _mode: AppMode;
   readonly loop: SimLoop;
   private session: SimSession;
   private readonly rtf = new RealtimeMeter(1);
@@ -48,11 +48,12 @@ export class AppCore {
   private readonly intervals = new FrameStats(600);
   private readonly _sternum: Vec3Out = { x: 0, y: 0, z: 0 };
   private _health: string | null = null;
+  private _restarts = 0;
   /** Steps the session and samples the speed meter after each step; stops on a broken simulation. */
   private readonly stepper: Steppable;
 
   constructor(mode: AppMode, session: SimSession, loopOptions?: SimLoopOptions) {
-    this.mode = mode;
+    this._mode = mode;
     this.session = session;
     const core = this;
     this.stepper = {
@@ -65,13 +66,18 @@ export class AppCore {
     this.sampleSternum();
   }
 
+  get mode(): AppMode {
+    return this._mode;
+  }
+
   get current(): SimSession {
     return this.session;
   }
 
-  /** Swap in another session (a different controller, a replay); the clock starts afresh. */
-  setSession(session: SimSession): void {
+  /** Swap in another session (a replay, the drive mode's run), optionally changing mode; the clock starts afresh. */
+  setSession(session: SimSession, mode: AppMode = this._mode): void {
     this.session = session;
+    this._mode = mode;
     this.loop.setTarget(this.stepper);
     this.afterRestart();
   }
@@ -106,7 +112,7 @@ export class AppCore {
   }
   /** Switch the current session's controller; the spider keeps its pose, the clock keeps running. */
   setController(name: string): void {
-    if (!this.session.setController) throw new Error(`the ${this.mode} session has no controller to switch`);
+    if (!this.session.setController) throw new Error(`the ${this._mode} session has no controller to switch`);
     this.session.setController(name);
   }
   setSpeed(factor: number): void {
@@ -116,7 +122,7 @@ export class AppCore {
   state(): AppState {
     const s = this._sternum;
     return {
-      mode: this.mode,
+      mode: this._mode,
       controller: this.session.controllerName,
       playing: this.loop.playing,
       speedFactor: this.loop.speed,
@@ -135,6 +141,11 @@ export class AppCore {
       realtimeFactor: this.rtf.value,
       droppedSteps: this.loop.droppedSteps,
     };
+  }
+
+  /** Counts resets and session swaps, so the view can tell that the spider jumped. */
+  get restarts(): number {
+    return this._restarts;
   }
 
   /** The sternum as of the last step (the renderer and the camera read this too). */
@@ -159,6 +170,7 @@ export class AppCore {
   }
 
   private afterRestart(): void {
+    this._restarts++;
     this._health = this.session.health();
     this.speedMeter.reset();
     this.rtf.reset();

@@ -23,23 +23,21 @@ function start(): void {
     setFollow: (on) => {
       scene.camera.follow = on;
     },
-    afterReset: () => scene.jumpTo(core.sternum),
   });
 
   const frameCallbacks: (() => void)[] = [];
   installTestHook(createTestHook(core, (cb) => frameCallbacks.push(cb)));
 
   const poses = new Float64Array(core.current.bodyCount * 7);
-  let lastSession = core.current;
+  let restarts = core.restarts;
   startFrameLoop((wallTime, wallDt) => {
     const t0 = performance.now();
     core.frame(wallTime, wallDt);
-    const session = core.current;
-    if (session !== lastSession) {
-      lastSession = session;
+    if (core.restarts !== restarts) {
+      restarts = core.restarts; // reset or a new session: snap the camera back to the spider
       scene.jumpTo(core.sternum);
     }
-    session.readBodyPoses(poses);
+    core.current.readBodyPoses(poses);
     scene.draw(poses, core.sternum, wallDt);
     panel.update(wallDt);
     core.frames.record(performance.now() - t0);

@@ -14,8 +14,6 @@ const READOUT_PERIOD = 0.125;
 export interface PanelHooks {
   getFollow(): boolean;
   setFollow(on: boolean): void;
-  /** Called after reset so the view can snap the camera back to the spider. */
-  afterReset(): void;
 }
 
 export interface Panel {
@@ -36,10 +34,7 @@ export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLEl
     play: () => core.play(),
     pause: () => core.pause(),
     step: () => core.step(1),
-    reset: () => {
-      core.reset();
-      hooks.afterReset();
-    },
+    reset: () => core.reset(),
   };
 
   const controllers: GuiController[] = [];
@@ -58,7 +53,7 @@ export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLEl
   controllers.push(
     gui
       .add(params, 'speed', SPEEDS)
-      .name('speed')
+      .name('play speed')
       .onChange((v: number) => core.setSpeed(v)),
   );
   controllers.push(
@@ -74,7 +69,7 @@ export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLEl
     readouts.add(out, 'simTime').name('sim time'),
     readouts.add(out, 'rtf').name('real-time factor'),
     readouts.add(out, 'height').name('sternum height'),
-    readouts.add(out, 'speed').name('speed'),
+    readouts.add(out, 'speed').name('ground speed'),
     readouts.add(out, 'status').name('status'),
   ];
   for (const c of outCtls) c.disable();
@@ -90,8 +85,12 @@ export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLEl
     // Play and pause are one action at a time: show only the one that applies.
     playCtl.show(!s.playing);
     pauseCtl.show(s.playing);
-    if (params.controller !== s.controller) {
+    // Another caller (the test hook, later the keyboard) may have changed these.
+    const follow = hooks.getFollow();
+    if (params.controller !== s.controller || params.speed !== s.speedFactor || params.follow !== follow) {
       params.controller = s.controller;
+      params.speed = s.speedFactor;
+      params.follow = follow;
       for (const c of controllers) c.updateDisplay();
     }
   };

@@ -111,3 +111,21 @@ describe('AppCore', () => {
     expect(() => core.setController('sine')).toThrow(/no controller to switch/);
   });
 });
+
+describe('AppCore sessions', () => {
+  it('swapping the session can change the mode, restarts the meters and counts a restart', () => {
+    const a = fakeSession();
+    const core = new AppCore('sandbox', a);
+    core.step(30);
+    const before = core.restarts;
+    const b = fakeSession();
+    core.setSession(b, 'drive');
+    expect(core.mode).toBe('drive');
+    expect(core.current).toBe(b);
+    expect(core.restarts).toBe(before + 1);
+    expect(core.state()).toMatchObject({ mode: 'drive', simTime: 0, speed: 0 });
+    core.step(2);
+    expect(b.steps).toBe(2);
+    expect(a.steps).toBe(30);
+  });
+});
