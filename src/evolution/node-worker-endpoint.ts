@@ -6,6 +6,8 @@
  * "Unknown file extension .ts" even from a `tsx` parent and even with execArgv ['--import', 'tsx'].
  * What works everywhere is a tiny plain-JS bootstrap (workers/node-bootstrap.mjs) that calls tsx's
  * `register()` and then imports the .ts entry named in workerData. A .js/.mjs entry is loaded directly.
+ * Cost: tsx's register() starts its own loader-hooks thread, so a worker takes ~0.3 s to become
+ * ready (measured here under load); workers are therefore kept for the whole run, not per batch.
  */
 import { availableParallelism } from 'node:os';
 import { Worker, type ResourceLimits } from 'node:worker_threads';
@@ -21,6 +23,8 @@ export interface NodeWorkerOptions {
   /** The worker entry module (default NODE_WORKER_ENTRY); a .ts entry goes through the tsx bootstrap. */
   readonly entry?: URL;
   readonly resourceLimits?: ResourceLimits;
+  /** Node flags for the worker (default none: the parent's tsx/vitest loader flags do not carry over). */
+  readonly execArgv?: string[];
 }
 
 export class NodeWorkerEndpoint implements WorkerEndpoint {
@@ -34,8 +38,7 @@ export class NodeWorkerEndpoint implements WorkerEndpoint {
     const viaTsx = entry.pathname.endsWith('.ts');
     this.worker = new Worker(viaTsx ? TS_BOOTSTRAP : entry, {
       workerData: viaTsx ? { entry: entry.href } : undefined,
-      // The parent's flags (tsx's or vitest's loaders) are no use in the worker; start it clean.
-      execArgv: [],
+      execArgv: opts.execArgv ?? [],
       resourceLimits: opts.resourceLimits,
     });
     this.worker.on('error', (err) => this.fail(err));
@@ -83,10 +86,10 @@ export type NodeWorkerPoolOptions<Context> = Omit<WorkerPoolOptions<Context>, 'f
 export function createNodeWorkerPool<Job extends JobBase, Result, Context = unknown>(
   opts: NodeWorkerPoolOptions<Context>,
 ): WorkerPool<Job, Result, Context> {
-  const { entry, resourceLimits, size, ...rest } = opts;
+  const { entry, resourceLimits, execArgv, size, ...rest } = opts;
   return new WorkerPool<Job, Result, Context>({
     ...rest,
     size: size ?? defaultNodePoolSize(),
-    factory: nodeWorkerFactory({ entry, resourceLimits }),
+    factory: nodeWorkerFactory({ entry, resourceLimits, execArgv }),
   });
 }

@@ -126,9 +126,9 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
         detach: () => signal?.removeEventListener('abort', onAbort),
         settled: false,
       };
+      onProgress?.(0, jobs.length); // a throw here rejects this promise before anything is registered
       signal?.addEventListener('abort', onAbort, { once: true });
       this.batches.add(batch);
-      onProgress?.(0, jobs.length); // a throw here rejects this promise before any job is queued
       for (const job of jobs) this.queue.push({ batch, job, failures: 0 });
       if (jobs.length === 0) this.finishIfDone(batch);
       this.dispatch();
