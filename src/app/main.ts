@@ -30,7 +30,7 @@ function start(): void {
 
   const poses = new Float64Array(core.current.bodyCount * 7);
   let restarts = core.restarts;
-  startFrameLoop((wallTime, wallDt) => {
+  const frame = (wallTime: number, wallDt: number): void => {
     const t0 = performance.now();
     core.frame(wallTime, wallDt);
     if (core.restarts !== restarts) {
@@ -42,6 +42,14 @@ function start(): void {
     panel.update(wallDt);
     core.frames.record(performance.now() - t0);
     for (const cb of frameCallbacks) cb();
+  };
+  const loop = startFrameLoop((wallTime, wallDt) => {
+    try {
+      frame(wallTime, wallDt);
+    } catch (error) {
+      loop.stop(); // one clear message, not an error per frame
+      showError(error);
+    }
   });
 
   core.play();
@@ -51,7 +59,7 @@ function showError(error: unknown): void {
   const el = document.getElementById('error');
   const message = error instanceof Error ? error.message : String(error);
   if (el) {
-    el.textContent = `The app could not start:\n${message}`;
+    el.textContent = `The app stopped:\n${message}`;
     el.hidden = false;
   }
   console.error(error);
