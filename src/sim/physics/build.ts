@@ -12,6 +12,8 @@ export interface BuildSettings {
   /** Every principal moment of inertia is raised to at least this (cures sagging, flipping hinges). */
   minInertia: number;
   physicsDt: number;
+  /** SPOOK relaxation of the hinge rows. */
+  jointRelaxation: number;
   /** 'spawn': legs straight, as the thesis program spawned; 'rest': the rest pose on the ground. */
   pose: 'spawn' | 'rest';
   /** Added to every body's y. */
@@ -89,7 +91,7 @@ export function buildWorld(m: Morphology, s: BuildSettings): BuiltWorld {
       lower: j.lower,
       upper: j.upper,
     });
-    hinge.setStep(s.physicsDt);
+    hinge.setStep(s.physicsDt, 1e7, s.jointRelaxation, s.jointRelaxation);
     hinge.lookaheadStepsPerSecond = 1 / s.physicsDt;
     world.addConstraint(hinge);
     return hinge;

@@ -12,12 +12,40 @@
  * (on the nearer limit) that is enabled only when the joint is about to reach it, so a joint in
  * mid-range costs no limit row.
  */
-import { Body, Equation, PointToPointConstraint, Quaternion, RotationalEquation, RotationalMotorEquation, Vec3 } from 'cannon-es';
+import { Body, Equation, PointToPointConstraint, Quaternion, RotationalMotorEquation, Vec3 } from 'cannon-es';
 
 const _q = new Quaternion();
 const _q2 = new Quaternion();
 const _axis = new Vec3();
 const _t1 = new Vec3();
+const _e = new Vec3();
+
+/**
+ * Keeps the child's hinge axis aligned with the parent's along one tangent t: g = e·t, where e is
+ * the rotation vector taking the child's axis onto the parent's (|e| = the angle between them, up
+ * to π). Unlike cannon's RotationalEquation (g = t·b), it has no second rest state with the axes
+ * antiparallel, so a hinge that is knocked over is pulled back instead of flipping.
+ */
+export class AlignEquation extends Equation {
+  /** Unit tangent (world), perpendicular to the parent's axis. */
+  readonly t = new Vec3();
+  /** Alignment error along t. */
+  gap = 0;
+
+  constructor(child: Body, parent: Body) {
+    super(child, parent, -1e6, 1e6);
+  }
+
+  override computeB(h: number): number {
+    const GA = this.jacobianElementA;
+    const GB = this.jacobianElementB;
+    GA.spatial.set(0, 0, 0);
+    GB.spatial.set(0, 0, 0);
+    this.t.negate(GA.rotational);
+    GB.rotational.copy(this.t);
+    return -this.gap * this.a - this.computeGW() * this.b - h * this.computeGiMf();
+  }
+}
 
 /** Unilateral row: keeps sign·(θ − limit) ≥ 0 with an impulse λ ≥ 0. */
 export class LimitEquation extends Equation {
@@ -62,8 +90,8 @@ export class SpiderHinge extends PointToPointConstraint {
   readonly limited: boolean;
   /** conj(qParent)·qChild at build time. */
   readonly rest0 = new Quaternion();
-  readonly rot1: RotationalEquation;
-  readonly rot2: RotationalEquation;
+  readonly rot1: AlignEquation;
+  readonly rot2: AlignEquation;
   readonly motor: RotationalMotorEquation;
   readonly limit: LimitEquation;
   /** Angle as of the last update() (the start of the current physics step). */
@@ -84,8 +112,8 @@ export class SpiderHinge extends PointToPointConstraint {
     this.upper = spec.upper ?? Infinity;
     this.collideConnected = false;
     spec.parent.quaternion.conjugate(_q).mult(spec.child.quaternion, this.rest0);
-    this.rot1 = new RotationalEquation(spec.child, spec.parent);
-    this.rot2 = new RotationalEquation(spec.child, spec.parent);
+    this.rot1 = new AlignEquation(spec.child, spec.parent);
+    this.rot2 = new AlignEquation(spec.child, spec.parent);
     this.motor = new RotationalMotorEquation(spec.child, spec.parent, 0);
     this.limit = new LimitEquation(spec.child, spec.parent);
     this.limit.enabled = false;
@@ -138,10 +166,15 @@ export class SpiderHinge extends PointToPointConstraint {
     const parent = this.bodyB;
     parent.quaternion.vmult(this.axisInParent, _axis);
     child.quaternion.vmult(this.axisInChild, _t1);
-    // Two rows keep the parent's axis perpendicular to two tangents of the child's axis (as cannon's hinge).
-    _t1.tangents(this.rot1.axisA, this.rot2.axisA);
-    this.rot1.axisB.copy(_axis);
-    this.rot2.axisB.copy(_axis);
+    // Alignment error e = angle · unit(a × b) takes the child's axis a onto the parent's b.
+    _axis.tangents(this.rot1.t, this.rot2.t);
+    _t1.cross(_axis, _e);
+    const sin = _e.length();
+    const cos = _t1.dot(_axis);
+    if (sin > 1e-12) _e.scale(Math.atan2(sin, cos) / sin, _e);
+    else if (cos < 0) _e.copy(this.rot1.t).scale(Math.PI, _e); // antiparallel: any perpendicular
+    this.rot1.gap = _e.dot(this.rot1.t);
+    this.rot2.gap = _e.dot(this.rot2.t);
     this.motor.axisA.copy(_axis);
     this.motor.axisB.copy(_axis);
 

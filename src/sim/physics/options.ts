@@ -34,6 +34,16 @@ export const spiderOptionsSchema = z.strictObject({
   maxSpeed: z.number().positive().default(100),
   /** ... or spinning faster than this (rad/s). */
   maxAngularSpeed: z.number().positive().default(1000),
+  /** Solve the hinges' point, axis and limit rows exactly each iteration (tree LDLᵀ); motors stay row by row. */
+  exactJoints: z.boolean().default(true),
+  /** After each physics step, move the bodies so the hinges' pivot, axis and limit errors vanish (needs exactJoints). */
+  projectJoints: z.boolean().default(true),
+  /** SPOOK relaxation of the hinge rows (steps to correct a drift; lower is stiffer). */
+  jointRelaxation: z.number().positive().max(100).default(4),
+  /** Fraction of last step's impulse joint rows (motors, limits) start from; 0 = off. */
+  warmStart: z.number().min(0).max(1).default(0),
+  /** Row order: 'cannon' (friction, contacts, joints) or 'joints-first'. */
+  rowOrder: z.enum(['cannon', 'joints-first']).default('cannon'),
   /** Coulomb friction (bounded by μ·normal impulse) instead of cannon-es's μ·g·mass bound. */
   coulombFriction: z.boolean().default(true),
 });

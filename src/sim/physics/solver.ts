@@ -12,6 +12,7 @@
  *  - warmStart: start each persistent (joint) row from a fraction of its last impulse.
  */
 import { ContactEquation, FrictionEquation, Solver, type Equation, type World } from 'cannon-es';
+import { HINGE_ROWS, TreeSolver, type TreeHinge } from './tree-solve';
 
 export interface FlatSolverOptions {
   coulomb?: boolean;
@@ -47,6 +48,15 @@ export class FlatSolver extends Solver {
   private lambda = new Float64Array(0);
   private vl = new Float64Array(0); // 6 per body: vlambda, wlambda
   private ordered: Equation[] = [];
+  private tree: TreeSolver | null = null;
+  private treeRows: Equation[] = [];
+  private treeSet = new Set<Equation>();
+  private res = new Float64Array(0);
+  private treeConstraints: readonly { update(): void }[] = [];
+  private projDx = new Float64Array(0);
+  private dlTree = new Float64Array(0);
+  private inertiaWorld = new Float64Array(0);
+  private invMass = new Float64Array(0);
 
   constructor(options: FlatSolverOptions = {}) {
     super();
@@ -54,6 +64,29 @@ export class FlatSolver extends Solver {
     this.friction = options.friction ?? 0.3;
     this.order = options.order ?? 'cannon';
     this.warmStart = options.warmStart ?? 0;
+  }
+
+  /**
+   * Solve these hinges' bilateral rows (rows[k] = the 5 rows of hinge k) exactly each iteration
+   * (see tree-solve.ts) instead of row by row. Bodies are world.bodies indices.
+   */
+  useTree(
+    bodies: readonly number[],
+    root: number,
+    hinges: readonly TreeHinge[],
+    rows: readonly Equation[][],
+    constraints: readonly { update(): void }[] = [],
+  ): void {
+    this.tree = new TreeSolver(bodies, root, hinges);
+    this.treeConstraints = constraints;
+    this.projDx = new Float64Array(0);
+    this.treeRows = rows.flatMap((r) => {
+      if (r.length !== HINGE_ROWS) throw new Error(`a tree hinge needs ${HINGE_ROWS} rows`);
+      return r;
+    });
+    this.treeSet = new Set(this.treeRows);
+    this.res = new Float64Array(this.treeRows.length);
+    this.dlTree = new Float64Array(this.treeRows.length);
   }
 
   private ensure(n: number, nb: number): void {
@@ -67,7 +100,11 @@ export class FlatSolver extends Solver {
       this.lambda = new Float64Array(cap);
       this.cap = cap;
     }
-    if (this.vl.length < nb * 6) this.vl = new Float64Array(nb * 6);
+    if (this.vl.length < nb * 6) {
+      this.vl = new Float64Array(nb * 6);
+      this.inertiaWorld = new Float64Array(nb * 9);
+      this.invMass = new Float64Array(nb);
+    }
   }
 
   /** Rows in solve order. */
@@ -75,17 +112,20 @@ export class FlatSolver extends Solver {
     const eqs = this.equations;
     const out = this.ordered;
     out.length = 0;
+    const tree = this.treeSet;
     if (this.order === 'cannon') {
-      for (let i = 0; i < eqs.length; i++) out.push(eqs[i]!);
-      return out;
-    }
-    for (let pass = 0; pass < 3; pass++) {
-      for (let i = 0; i < eqs.length; i++) {
-        const e = eqs[i]!;
-        const kind = e instanceof FrictionEquation ? 2 : e instanceof ContactEquation ? 1 : 0;
-        if (kind === pass) out.push(e);
+      for (let i = 0; i < eqs.length; i++) if (!tree.has(eqs[i]!)) out.push(eqs[i]!);
+    } else {
+      for (let pass = 0; pass < 3; pass++) {
+        for (let i = 0; i < eqs.length; i++) {
+          const e = eqs[i]!;
+          const kind = e instanceof FrictionEquation ? 2 : e instanceof ContactEquation ? 1 : 0;
+          if (kind === pass && !tree.has(e)) out.push(e);
+        }
       }
     }
+    // The tree's rows go last, in hinge order (they must all be in the solver).
+    for (let i = 0; i < this.treeRows.length; i++) out.push(this.treeRows[i]!);
     return out;
   }
 
@@ -146,18 +186,23 @@ export class FlatSolver extends Solver {
       MJ[m + 5] = e[6]! * x + e[7]! * y + e[8]! * z;
       rowContact[r] = -1;
       lambda[r] = 0.0;
+      if (!c.enabled) this.zeroRow(r); // a switched-off motor or limit row of a tree hinge
     }
     if (this.coulomb) this.linkFriction(eqs);
     vl.fill(0, 0, nb * 6);
     if (this.warmStart > 0) this.applyWarmStart(eqs);
 
+    const tree = this.tree;
+    const nT = tree ? this.treeRows.length : 0;
+    const nS = n - nT;
+    if (tree) this.prepareTree(bodies, nS);
     const mu = this.friction;
     const coulomb = this.coulomb;
     const tolSquared = this.tolerance * this.tolerance;
     let iter = 0;
     for (iter = 0; iter !== this.iterations; iter++) {
       let tot = 0.0;
-      for (let r = 0; r < n; r++) {
+      for (let r = 0; r < nS; r++) {
         const o = r * 12;
         const f = r * 7;
         const ia = rowBody[r * 2]! * 6;
@@ -196,6 +241,7 @@ export class FlatSolver extends Solver {
         vl[ib + 4] = vl[ib + 4]! + dl * MJ[m + 4]!;
         vl[ib + 5] = vl[ib + 5]! + dl * MJ[m + 5]!;
       }
+      if (tree) tot += this.solveTree(nS);
       if (tot * tot < tolSquared) break;
     }
 
@@ -220,6 +266,172 @@ export class FlatSolver extends Solver {
       }
     }
     return iter;
+  }
+
+  /**
+   * Post-stabilisation: after the step's integration, move the tree's bodies (positions and
+   * orientations, not velocities) so that the hinge rows' position errors vanish, by one exact
+   * tree solve of (J M⁻¹ Jᵀ) Δλ = −g. Light fast segments otherwise drift apart at their pivots.
+   */
+  project(world: World): void {
+    const tree = this.tree;
+    if (!tree) return;
+    for (const c of this.treeConstraints) c.update();
+    const rows = this.treeRows;
+    const nT = rows.length;
+    const h = world.dt;
+    const res = this.res;
+    for (let k = 0; k < nT; k++) {
+      const e = rows[k]!;
+      (e as unknown as RowEquation).computeB(h); // refreshes the Jacobian
+      let g = 0;
+      let live = e.enabled;
+      if (e instanceof ContactEquation) {
+        const bi = e.bi, bj = e.bj, n = e.ni;
+        g = n.x * (bj.position.x + e.rj.x - bi.position.x - e.ri.x) +
+          n.y * (bj.position.y + e.rj.y - bi.position.y - e.ri.y) +
+          n.z * (bj.position.z + e.rj.z - bi.position.z - e.ri.z);
+      } else {
+        const gap = (e as unknown as { gap: number }).gap;
+        const unilateral = (e as unknown as { sign?: number }).sign !== undefined;
+        g = unilateral ? Math.min(gap, 0) : gap;
+        if (unilateral && gap >= 0) live = false;
+      }
+      const o = k * 12;
+      const GA = e.jacobianElementA;
+      const GB = e.jacobianElementB;
+      if (live) {
+        tree.Jh[o] = GA.spatial.x; tree.Jh[o + 1] = GA.spatial.y; tree.Jh[o + 2] = GA.spatial.z;
+        tree.Jh[o + 3] = GA.rotational.x; tree.Jh[o + 4] = GA.rotational.y; tree.Jh[o + 5] = GA.rotational.z;
+        tree.Jh[o + 6] = GB.spatial.x; tree.Jh[o + 7] = GB.spatial.y; tree.Jh[o + 8] = GB.spatial.z;
+        tree.Jh[o + 9] = GB.rotational.x; tree.Jh[o + 10] = GB.rotational.y; tree.Jh[o + 11] = GB.rotational.z;
+        tree.eps[k] = 1e-9;
+        res[k] = -g;
+      } else {
+        tree.Jh.fill(0, o, o + 12);
+        tree.eps[k] = 1;
+        res[k] = 0;
+      }
+    }
+    const bodies = world.bodies;
+    this.ensure(1, bodies.length);
+    for (let i = 0; i < bodies.length; i++) bodies[i]!.updateSolveMassProperties();
+    this.fillMass(bodies);
+    tree.factor(this.invMass, this.inertiaWorld);
+    if (this.projDx.length < bodies.length * 6) this.projDx = new Float64Array(bodies.length * 6);
+    const dx = this.projDx;
+    dx.fill(0);
+    tree.solve(res, this.dlTree, dx);
+    for (let i = 0; i < bodies.length; i++) {
+      const b = bodies[i]!;
+      if (b.invMassSolve === 0) continue;
+      const k = i * 6;
+      b.position.x += dx[k]!;
+      b.position.y += dx[k + 1]!;
+      b.position.z += dx[k + 2]!;
+      const ax = dx[k + 3]!, ay = dx[k + 4]!, az = dx[k + 5]!;
+      const q = b.quaternion;
+      const qx = q.x, qy = q.y, qz = q.z, qw = q.w;
+      q.x = qx + 0.5 * (ax * qw + ay * qz - az * qy);
+      q.y = qy + 0.5 * (ay * qw + az * qx - ax * qz);
+      q.z = qz + 0.5 * (az * qw + ax * qy - ay * qx);
+      q.w = qw + 0.5 * (-ax * qx - ay * qy - az * qz);
+      q.normalize();
+      b.updateInertiaWorld(true);
+      b.aabbNeedsUpdate = true;
+    }
+  }
+
+  /** A row that takes no impulse (J = 0, λ fixed at 0). */
+  private zeroRow(r: number): void {
+    this.J.fill(0, r * 12, r * 12 + 12);
+    this.MJ.fill(0, r * 6, r * 6 + 6);
+    const f = r * 7;
+    this.rowF[f] = 0;
+    this.rowF[f + 1] = 1;
+    this.rowF[f + 2] = 1;
+    this.rowF[f + 3] = 0;
+    this.rowF[f + 4] = 0;
+  }
+
+  /** Copies the tree rows' Jacobians and the bodies' mass into the tree solver and factors it. */
+  private prepareTree(bodies: World['bodies'], nS: number): void {
+    const tree = this.tree!;
+    const nT = this.treeRows.length;
+    tree.Jh.set(this.J.subarray(nS * 12, (nS + nT) * 12));
+    for (let r = 0; r < nT; r++) tree.eps[r] = this.rowF[(nS + r) * 7 + 2]!;
+    this.fillMass(bodies);
+    tree.factor(this.invMass, this.inertiaWorld);
+  }
+
+  /** invMass and world inertia (R·diag(I)·Rᵀ) of every body, for the tree's mass blocks. */
+  private fillMass(bodies: World['bodies']): void {
+    const Iw = this.inertiaWorld;
+    for (let i = 0; i < bodies.length; i++) {
+      const b = bodies[i]!;
+      this.invMass[i] = b.invMassSolve;
+      if (b.invMassSolve === 0) continue;
+      // I_world = R·diag(I)·Rᵀ
+      const q = b.quaternion;
+      const x = q.x, y = q.y, z = q.z, w = q.w;
+      const R = [
+        1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
+        2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+        2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y),
+      ];
+      const I = [b.inertia.x, b.inertia.y, b.inertia.z];
+      for (let r = 0; r < 3; r++) {
+        for (let c = 0; c < 3; c++) {
+          Iw[i * 9 + r * 3 + c] = R[r * 3]! * I[0]! * R[c * 3]! + R[r * 3 + 1]! * I[1]! * R[c * 3 + 1]! + R[r * 3 + 2]! * I[2]! * R[c * 3 + 2]!;
+        }
+      }
+    }
+  }
+
+  /** One exact block step on the tree rows; returns Σ|Δλ|. */
+  private solveTree(nS: number): number {
+    const { J, rowF, rowBody, lambda, vl, res, dlTree } = this;
+    const nT = this.treeRows.length;
+    for (let k = 0; k < nT; k++) {
+      const r = nS + k;
+      const o = r * 12;
+      const ia = rowBody[r * 2]! * 6;
+      const ib = rowBody[r * 2 + 1]! * 6;
+      let GWl = 0;
+      for (let t = 0; t < 6; t++) GWl += J[o + t]! * vl[ia + t]! + J[o + 6 + t]! * vl[ib + t]!;
+      res[k] = rowF[r * 7]! - GWl - rowF[r * 7 + 2]! * lambda[r]!;
+    }
+    this.tree!.solve(res, dlTree, vl);
+    let tot = 0;
+    const { MJ } = this;
+    for (let k = 0; k < nT; k++) {
+      const r = nS + k;
+      const f = r * 7;
+      const d = dlTree[k]!;
+      const l = lambda[r]! + d;
+      tot += d > 0 ? d : -d;
+      // Bounded rows (motor, limit): project the total impulse onto its bounds and take back the excess.
+      const lo = rowF[f + 3]!;
+      const hi = rowF[f + 4]!;
+      const lc = l < lo ? lo : l > hi ? hi : l;
+      lambda[r] = lc;
+      if (lc !== l) {
+        const x = lc - l;
+        const o = r * 12;
+        const m = r * 6;
+        const ia = rowBody[r * 2]! * 6;
+        const ib = rowBody[r * 2 + 1]! * 6;
+        const sa = rowF[f + 5]! * x;
+        const sb = rowF[f + 6]! * x;
+        for (let t = 0; t < 3; t++) {
+          vl[ia + t] = vl[ia + t]! + sa * J[o + t]!;
+          vl[ib + t] = vl[ib + t]! + sb * J[o + 6 + t]!;
+          vl[ia + 3 + t] = vl[ia + 3 + t]! + x * MJ[m + t]!;
+          vl[ib + 3 + t] = vl[ib + 3 + t]! + x * MJ[m + 3 + t]!;
+        }
+      }
+    }
+    return tot;
   }
 
   private linkFriction(eqs: readonly Equation[]): void {

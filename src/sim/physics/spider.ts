@@ -62,6 +62,7 @@ class CannonSpider implements SpiderPhysics {
   private readonly hingeActuated: Int32Array;
   private readonly actuated: SpiderHinge[];
   private readonly contacts: ContactTracker;
+  private readonly solver: FlatSolver;
   private preparing = false;
   private steps = 0;
 
@@ -75,6 +76,7 @@ class CannonSpider implements SpiderPhysics {
       gravity: settings.gravity,
       friction: settings.coulombFriction ? settings.friction * settings.friction : settings.friction,
       minInertia: settings.minInertia,
+      jointRelaxation: settings.jointRelaxation,
       physicsDt: this.physicsDt,
       pose: settings.pose,
       lift,
@@ -85,9 +87,21 @@ class CannonSpider implements SpiderPhysics {
     const solver = new FlatSolver({
       coulomb: settings.coulombFriction,
       friction: settings.friction * settings.friction,
+      order: settings.rowOrder,
+      warmStart: settings.warmStart,
     });
+    if (settings.exactJoints) {
+      solver.useTree(
+        built.bodies.map((b) => b.index),
+        built.bodies[morphology.rootBody]!.index,
+        built.hinges.map((h) => ({ child: h.bodyA.index, parent: h.bodyB.index })),
+        built.hinges.map((h) => [h.equationX, h.equationY, h.equationZ, h.rot1, h.rot2, h.limit]),
+        built.hinges,
+      );
+    }
     solver.iterations = settings.solverIterations;
     this.world.solver = solver;
+    this.solver = solver;
     this.bodyCount = built.bodies.length;
     this.bodyNames = morphology.bodies.map((b) => b.name);
     this.hingeRest = Float64Array.from(morphology.joints, (j) => j.restAngle);
@@ -150,6 +164,7 @@ class CannonSpider implements SpiderPhysics {
     for (let k = 0; k < this.settings.substeps; k++) {
       this.driveMotors();
       this.world.step(this.physicsDt); // one argument: the fixed-step, deterministic form
+      if (this.settings.projectJoints) this.solver.project(this.world);
       this.contacts.collect(this.world);
     }
     this.steps++;
