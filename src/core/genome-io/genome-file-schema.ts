@@ -70,7 +70,8 @@ export const substrateSchema = z
 
 export const provenanceSchema = z
   .object({
-    created: z.iso.datetime(),
+    /** Optional: a run's champion files leave it out so that they depend on the run's settings alone. */
+    created: z.iso.datetime().optional(),
     generation: z.number().int().nonnegative(),
     fitness: z.number().nullable(),
     source: z.string(),

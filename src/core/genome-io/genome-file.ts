@@ -15,8 +15,9 @@ import { genomeProblems, jsonLocator } from './genome-check';
 import { GENOME_FILE_FORMAT, GENOME_FILE_VERSION, genomeFileSchema } from './genome-file-schema';
 
 export interface Provenance {
-  /** ISO 8601 time the file was written (set by the front end; core has no clock). */
-  created: string;
+  /** ISO 8601 time the file was written (set by the front end; core has no clock). Optional, so
+   *  that a run's champion file is a pure function of the run (byte-identical on any worker count). */
+  created?: string;
   generation: number;
   /** Fitness on the task below, or null when not evaluated. */
   fitness: number | null;
@@ -80,7 +81,7 @@ function canonical(f: GenomeFile): Record<string, unknown> {
   if (f.seed !== undefined) out.seed = f.seed;
   const p = f.provenance;
   out.provenance = {
-    created: p.created,
+    ...(p.created !== undefined ? { created: p.created } : {}),
     generation: p.generation,
     fitness: p.fitness,
     source: p.source,
