@@ -29,6 +29,15 @@ export class InnovationDb {
     this.nextNeuronId = nextNeuronId;
   }
 
+  /** A database that knows the links of `seed` and continues numbering after its genes. */
+  static forGenome(seed: { neurons: ReadonlyArray<{ id: number }>; links: ReadonlyArray<{ from: number; to: number; innovation: number }> }): InnovationDb {
+    const maxInnovation = seed.links.reduce((m, l) => Math.max(m, l.innovation), 0);
+    const maxNeuron = seed.neurons.reduce((m, n) => Math.max(m, n.id), 0);
+    const db = new InnovationDb(maxInnovation + 1, maxNeuron + 1);
+    for (const l of seed.links) db.links.set(`${l.from}>${l.to}`, l.innovation);
+    return db;
+  }
+
   /** The innovation of link (from, to), created when new. */
   linkInnovation(from: number, to: number): number {
     const key = `${from}>${to}`;

@@ -64,7 +64,7 @@ export class Population {
   static create(settings: NeatSettings, init: GenomeInit, rng: Rng): Population {
     const s = makeNeatSettings(settings);
     const seed = createInitialGenome(init, s);
-    const db = new InnovationDb(seed.links.length + 1, seed.neurons.length + 1);
+    const db = InnovationDb.forGenome(seed);
     const pop = new Population(s, { ...init }, rng, db, 0, [], [], s.compatThreshold, 0, 1, null, null);
     const ctx = pop.mutationContext();
     for (let i = 0; i < s.populationSize; i++) {

@@ -234,40 +234,43 @@ const RANGES: ReadonlyArray<readonly [keyof NeatSettings, keyof NeatSettings]> =
   ['minNeuronBias', 'maxNeuronBias'],
 ];
 
-const neatSettingsSchema = z
-  .strictObject(
-    Object.fromEntries(Object.entries(FIELDS).map(([key, [, , kind]]) => [key, fieldSchema(kind)])) as Record<
-      keyof NeatSettings,
-      z.ZodType
-    >,
-  )
-  .superRefine((raw, ctx) => {
-    const s = raw as unknown as NeatSettings;
-    for (const [lo, hi] of RANGES) {
-      if (typeof s[lo] === 'number' && typeof s[hi] === 'number' && (s[lo] as number) > (s[hi] as number)) {
-        ctx.addIssue({ code: 'custom', path: [lo], message: `${lo} (${s[lo]}) must not exceed ${hi} (${s[hi]})` });
-      }
-    }
-    if (typeof s.populationSize === 'number' && s.populationSize < 2) {
-      ctx.addIssue({ code: 'custom', path: ['populationSize'], message: 'populationSize must be at least 2' });
-    }
-    const probs = activationProbabilities(s);
-    if (probs.every((p) => typeof p === 'number') && !probs.some((p) => p > 0)) {
-      ctx.addIssue({ code: 'custom', path: ['activationFunctionSignedSigmoidProb'], message: 'at least one activation function probability must be positive' });
-    }
-  });
+const neatSettingsSchema = z.strictObject(
+  Object.fromEntries(Object.entries(FIELDS).map(([key, [, , kind]]) => [key, fieldSchema(kind)])) as Record<keyof NeatSettings, z.ZodType>,
+);
+
+/** Checks between fields; they run on whatever fields are numbers, so all problems come out at once. */
+function crossFieldProblems(raw: Record<string, unknown>): string[] {
+  const problems: string[] = [];
+  const num = (k: keyof NeatSettings) => (typeof raw[k] === 'number' && Number.isFinite(raw[k]) ? (raw[k] as number) : undefined);
+  for (const [lo, hi] of RANGES) {
+    const a = num(lo);
+    const b = num(hi);
+    if (a !== undefined && b !== undefined && a > b) problems.push(`${lo}: ${lo} (${a}) must not exceed ${hi} (${b})`);
+  }
+  const pop = num('populationSize');
+  if (pop === 1) problems.push('populationSize: must be at least 2');
+  const probs = activationProbabilities(raw as unknown as NeatSettings);
+  if (probs.every((p) => typeof p === 'number') && !probs.some((p) => p > 0)) {
+    problems.push('activationFunctionSignedSigmoidProb: at least one activation function probability must be positive');
+  }
+  return problems;
+}
 
 export type SettingsResult = { ok: true; settings: NeatSettings } | { ok: false; problems: string[] };
 
 /** Validates a complete settings object; lists every problem ("field: message"). */
 export function validateNeatSettings(input: unknown): SettingsResult {
+  if (typeof input !== 'object' || input === null || Array.isArray(input)) return { ok: false, problems: ['(settings): expected an object'] };
   const result = neatSettingsSchema.safeParse(input);
-  if (result.success) return { ok: true, settings: result.data as unknown as NeatSettings };
-  const problems = result.error.issues.flatMap((issue) => {
-    if (issue.code === 'unrecognized_keys') return issue.keys.map((k) => `${k}: unknown setting`);
-    const path = issue.path.length > 0 ? issue.path.join('.') : '(settings)';
-    return [`${path}: ${issue.message}`];
-  });
+  const problems = result.success
+    ? []
+    : result.error.issues.flatMap((issue) => {
+        if (issue.code === 'unrecognized_keys') return issue.keys.map((k) => `${k}: unknown setting`);
+        const path = issue.path.length > 0 ? issue.path.join('.') : '(settings)';
+        return [`${path}: ${issue.message}`];
+      });
+  problems.push(...crossFieldProblems(input as Record<string, unknown>));
+  if (problems.length === 0 && result.success) return { ok: true, settings: result.data as unknown as NeatSettings };
   return { ok: false, problems };
 }
 

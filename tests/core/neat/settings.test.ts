@@ -1,0 +1,57 @@
+import { describe, expect, it } from 'vitest';
+import { DEFAULT_NEAT_SETTINGS, MULTINEAT_NAMES, makeNeatSettings, validateNeatSettings } from '../../../src/core/neat/settings';
+import { THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS, XOR_NEAT_SETTINGS } from '../../../src/core/neat/presets';
+
+describe('NEAT settings', () => {
+  it('has a MultiNEAT name for every setting, and the presets validate', () => {
+    expect(Object.keys(MULTINEAT_NAMES).sort()).toEqual(Object.keys(DEFAULT_NEAT_SETTINGS).sort());
+    expect(MULTINEAT_NAMES.compatThreshold).toBe('CompatTreshold');
+    expect(MULTINEAT_NAMES.activationFunctionSignedGaussProb).toBe('ActivationFunction_SignedGauss_Prob');
+    for (const preset of [DEFAULT_NEAT_SETTINGS, THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS, XOR_NEAT_SETTINGS]) {
+      expect(validateNeatSettings(preset)).toEqual({ ok: true, settings: preset });
+    }
+  });
+
+  it('carries the thesis values (Table A.2) and the stander variant', () => {
+    const t = THESIS_NEAT_SETTINGS;
+    expect([t.populationSize, t.minSpecies, t.maxSpecies, t.speciesMaxStagnation, t.oldAgeThreshold]).toEqual([150, 10, 15, 15, 30]);
+    expect([t.survivalRate, t.crossoverRate, t.overallMutationRate, t.eliteFraction]).toEqual([0.25, 0.7, 0.25, 0.2]);
+    expect([t.mutateAddNeuronProb, t.mutateAddLinkProb, t.linkTries, t.recurrentProb, t.recurrentLoopProb]).toEqual([0.03, 0.2, 32, 0.5, 0.25]);
+    expect([t.mutateWeightsSevereProb, t.weightMutationRate, t.weightMutationMaxPower]).toEqual([0.5, 0.96, 0.5]);
+    expect([t.maxWeight, t.compatThreshold, t.compatThresholdModifier]).toEqual([3, 3, 0.3]);
+    expect([t.activationFunctionSignedSigmoidProb, t.activationFunctionSignedGaussProb, t.activationFunctionSignedSineProb, t.activationFunctionLinearProb]).toEqual([1, 1, 1, 1]);
+    expect(t.activationFunctionUnsignedSigmoidProb).toBe(0);
+    expect([THESIS_STANDER_NEAT_SETTINGS.maxWeight, THESIS_STANDER_NEAT_SETTINGS.minWeight, THESIS_STANDER_NEAT_SETTINGS.compatThreshold]).toEqual([4, -4, 2]);
+  });
+
+  it('lists every problem, unknown keys included', () => {
+    const result = validateNeatSettings({
+      ...DEFAULT_NEAT_SETTINGS,
+      populationSize: 0,
+      crossoverRate: 1.5,
+      allowClones: 'yes',
+      minWeight: 9,
+      mutateAddLinkProbability: 0.1,
+      typoKey: 1,
+    });
+    expect(result.ok).toBe(false);
+    if (result.ok) return;
+    const fields = result.problems.map((p) => p.split(':')[0]);
+    expect(fields.sort()).toEqual(['allowClones', 'crossoverRate', 'minWeight', 'mutateAddLinkProbability', 'populationSize', 'typoKey']);
+    const ranges = validateNeatSettings({ ...DEFAULT_NEAT_SETTINGS, minWeight: 9, minSpecies: 20 });
+    expect(ranges.ok).toBe(false);
+    if (!ranges.ok) expect(ranges.problems.map((p) => p.split(':')[0]).sort()).toEqual(['minSpecies', 'minWeight']);
+  });
+
+  it('reports missing fields and a NaN', () => {
+    const { populationSize: _drop, ...rest } = DEFAULT_NEAT_SETTINGS;
+    const result = validateNeatSettings({ ...rest, maxWeight: Number.NaN });
+    expect(result.ok).toBe(false);
+    if (!result.ok) expect(result.problems.map((p) => p.split(':')[0]).sort()).toEqual(['maxWeight', 'populationSize']);
+  });
+
+  it('makeNeatSettings overlays and throws with the list', () => {
+    expect(makeNeatSettings({ populationSize: 10 }).populationSize).toBe(10);
+    expect(() => makeNeatSettings({ populationSize: -1, survivalRate: 2 })).toThrow(/populationSize[\s\S]*survivalRate/);
+  });
+});
