@@ -36,7 +36,7 @@ export interface EpisodeSpider extends SpiderSim {
   readGroundContacts?(out: Uint8Array): void;
 }
 
-export interface EpisodeOptions {
+export interface EpisodeOptions<S extends EpisodeSpider = EpisodeSpider> {
   /** Physics options (mass variant, solver iterations, ...). */
   spider?: SpiderOptions;
   sensors?: Partial<SensorSettings>;
@@ -52,8 +52,8 @@ export interface EpisodeOptions {
   seconds?: number;
   /** Keep going when the task says stop (a live session); the end reason stays 'completed'. */
   ignoreTaskStop?: boolean;
-  /** Builds the spider (default: the cannon-es spider). */
-  spiderFactory?: (options: SpiderOptions) => EpisodeSpider;
+  /** Builds the spider (default: the cannon-es spider, createSpider). */
+  spiderFactory?: (options: SpiderOptions) => S;
 }
 
 /**
@@ -90,8 +90,8 @@ function errorMessage(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
 
-export class Episode {
-  readonly spider: EpisodeSpider;
+export class Episode<S extends EpisodeSpider = EpisodeSpider> {
+  readonly spider: S;
   readonly task: Task;
   readonly settings: TaskSettings;
   readonly seed: number;
@@ -136,13 +136,15 @@ export class Episode {
     vital: false,
   };
 
-  constructor(controller: Controller, settings: TaskSettingsInput, seed: number, options: EpisodeOptions = {}) {
+  constructor(controller: Controller, settings: TaskSettingsInput, seed: number, options: EpisodeOptions<S> = {}) {
     this.settings = taskSettings(settings);
     if (!Number.isFinite(seed)) throw new Error(`episode seed must be a finite number, got ${seed}`);
     this.seed = seed;
     this.controllerRef = controller;
     this.task = createTask(this.settings);
-    this.spider = (options.spiderFactory ?? createSpider)(options.spider ?? {});
+    // Without a factory S is the default EpisodeSpider, which the cannon-es spider implements.
+    const factory = options.spiderFactory ?? (createSpider as unknown as (o: SpiderOptions) => S);
+    this.spider = factory(options.spider ?? {});
     this.dt = this.spider.controlDt;
     this.sensorSettings = { ...DEFAULT_SENSOR_SETTINGS, ...options.sensors };
     this.ignoreTaskStop = options.ignoreTaskStop ?? false;
@@ -339,7 +341,7 @@ export function runEpisode(
   controller: Controller,
   settings: TaskSettingsInput,
   seed: number,
-  options: EpisodeOptions = {},
+  options: EpisodeOptions<EpisodeSpider> = {},
 ): EpisodeResult {
   return new Episode(controller, settings, seed, options).run();
 }
