@@ -1,0 +1,149 @@
+/**
+ * `npm run cli -- train --task stand|walk --out FILE [options]`: evolves a controller headless
+ * over a pool of worker threads. Writes, after every generation and atomically, the champion so
+ * far (FILE), a checkpoint (FILE with .checkpoint.json) and the run log (FILE with .log.jsonl,
+ * one JSON line per generation). Ctrl-C stops cleanly: the last finished generation is saved.
+ */
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import type { BatchEvaluator } from '../../evolution/batch-evaluator';
+import { restoreCheckpoint } from '../../evolution/checkpoint';
+import * as genomeHandler from '../../evolution/evaluate-genome';
+import type { GenomeEvaluation, GenomeJob } from '../../evolution/evaluate-genome';
+import { EvolutionRun, evolve } from '../../evolution/evolution-run';
+import { createNodeWorkerPool, defaultNodePoolSize } from '../../evolution/node-worker-endpoint';
+import { SerialEvaluator } from '../../evolution/serial-evaluator';
+import { defaultRunSettings, type RunSettings, type RunSettingsOverrides } from '../../evolution/run-settings';
+import { TASK_NAMES, type TaskName } from '../../sim/tasks/registry';
+import { intArg, numberArg, parseCommandArgs, runCommand, UsageError } from '../args';
+import { ProgressReporter, RunLogReporter, SaveReporter } from '../train-reporters';
+
+const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--population N] [--generations G]
+         [--seed S] [--workers W] [--seconds T] [--trials K] [--settings FILE] [--resume CHECKPOINT]
+  --generations G  total generations to evaluate (a resumed run goes on up to G)
+  --workers W      worker threads (default: one per core); 0 evaluates in this thread
+  --settings FILE  JSON overrides: { task, neat, controller, evaluation, spider }
+  --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)`;
+
+const OPTIONS = {
+  task: { type: 'string' },
+  out: { type: 'string' },
+  population: { type: 'string' },
+  generations: { type: 'string' },
+  seed: { type: 'string' },
+  workers: { type: 'string' },
+  seconds: { type: 'string' },
+  trials: { type: 'string' },
+  settings: { type: 'string' },
+  resume: { type: 'string' },
+  'time-limit': { type: 'string' },
+  help: { type: 'boolean', short: 'h' },
+} as const;
+
+/** Paths of the files a run writes beside its champion. */
+export function runFiles(out: string): { champion: string; checkpoint: string; log: string } {
+  const base = out.endsWith('.json') ? out.slice(0, -5) : out;
+  return { champion: out, checkpoint: `${base}.checkpoint.json`, log: `${base}.log.jsonl` };
+}
+
+function readOverrides(path: string | undefined): RunSettingsOverrides {
+  if (path === undefined) return {};
+  let json: unknown;
+  try {
+    json = JSON.parse(readFileSync(path, 'utf8'));
+  } catch (e) {
+    throw new UsageError(`--settings ${path}: ${(e as Error).message}`);
+  }
+  if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new UsageError(`--settings ${path}: expected a JSON object`);
+  return json as RunSettingsOverrides;
+}
+
+/** Everything is checked here, before any work starts. */
+function prepare(values: Record<string, string | boolean | undefined>): { run: EvolutionRun; until: number; workers: number; out: string; timeLimitS: number } {
+  if (typeof values.out !== 'string') throw new UsageError(`--out FILE is required\n${USAGE}`);
+  const task = values.task;
+  if (task !== undefined && !(TASK_NAMES as readonly unknown[]).includes(task)) {
+    throw new UsageError(`--task: unknown task '${String(task)}'; known tasks: ${TASK_NAMES.join(', ')}`);
+  }
+  const workers = intArg('workers', values.workers, defaultNodePoolSize(), 0, 256);
+  const timeLimitS = numberArg('time-limit', values['time-limit'], 600, 1);
+  let run: EvolutionRun;
+  if (typeof values.resume === 'string') {
+    for (const flag of ['population', 'seed', 'seconds', 'trials', 'settings'] as const) {
+      if (values[flag] !== undefined) throw new UsageError(`--${flag} cannot change a resumed run (its checkpoint holds the settings)`);
+    }
+    if (!existsSync(values.resume)) throw new UsageError(`--resume: no such file '${values.resume}'`);
+    run = restoreCheckpoint(readFileSync(values.resume, 'utf8'), values.resume);
+    if (task !== undefined && run.settings.task.task !== task) {
+      throw new UsageError(`--resume: the checkpoint is a '${run.settings.task.task}' run, not '${task}'`);
+    }
+  } else {
+    if (task === undefined) throw new UsageError(`--task is required\n${USAGE}`);
+    const o = readOverrides(values.settings as string | undefined);
+    const seconds = values.seconds === undefined ? undefined : numberArg('seconds', values.seconds, 0, 0.1, 3600);
+    const settings: RunSettings = defaultRunSettings(task as TaskName, {
+      ...o,
+      seed: intArg('seed', values.seed, o.seed ?? 1, 0),
+      populationSize: intArg('population', values.population, o.populationSize ?? o.neat?.populationSize ?? 150, 2, 100_000),
+      task: { ...o.task, ...(seconds !== undefined ? { seconds } : {}) },
+      evaluation: { ...o.evaluation, ...(values.trials !== undefined ? { trials: intArg('trials', values.trials, 1, 1, 64) } : {}) },
+    });
+    run = EvolutionRun.create(settings);
+  }
+  const until = intArg('generations', values.generations, 100, 1);
+  if (until <= run.generation) throw new UsageError(`--generations ${until}: the run has already evaluated ${run.generation} generations`);
+  return { run, until, workers, out: values.out, timeLimitS };
+}
+
+function makeEvaluator(run: EvolutionRun, workers: number, timeLimitS: number): BatchEvaluator<GenomeJob, GenomeEvaluation> {
+  if (workers === 0) return SerialEvaluator.forHandler(genomeHandler, run.settings as unknown);
+  return createNodeWorkerPool<GenomeJob, GenomeEvaluation, RunSettings>({
+    handler: 'genome',
+    context: run.settings,
+    size: workers,
+    timeLimitMs: timeLimitS * 1000,
+  });
+}
+
+export async function run(argv: string[]): Promise<number> {
+  return runCommand('train', async () => {
+    const { values } = parseCommandArgs(argv, OPTIONS, USAGE);
+    if (values.help) {
+      process.stdout.write(`${USAGE}\n`);
+      return 0;
+    }
+    const { run, until, workers, out, timeLimitS } = prepare(values);
+    const files = runFiles(out);
+    // The log always mirrors the run's history (a resumed run rewrites what came before).
+    writeFileSync(files.log, run.history.map((r) => `${JSON.stringify(r)}\n`).join(''));
+    const progress = new ProgressReporter(until, run.generation);
+    const evaluator = makeEvaluator(run, workers, timeLimitS);
+    const abort = new AbortController();
+    const onSigint = (): void => {
+      if (abort.signal.aborted) process.exit(130);
+      process.stderr.write('\nstopping: the last finished generation is saved (Ctrl-C again to quit now)\n');
+      abort.abort(new Error('interrupted'));
+    };
+    process.on('SIGINT', onSigint);
+    try {
+      await evolve(run, evaluator, {
+        untilGeneration: until,
+        reporters: [progress, new RunLogReporter(files.log), new SaveReporter(files.champion, files.checkpoint)],
+        signal: abort.signal,
+      });
+    } catch (err) {
+      if (!abort.signal.aborted) throw err;
+    } finally {
+      progress.stop();
+      process.off('SIGINT', onSigint);
+      await evaluator.close();
+    }
+    const champion = run.champion();
+    const where = `champion ${files.champion}, checkpoint ${files.checkpoint}, log ${files.log}`;
+    if (abort.signal.aborted) {
+      process.stderr.write(`stopped after ${run.generation} generations; ${where}\n`);
+      return 130;
+    }
+    process.stderr.write(`done: ${run.generation} generations, best fitness ${champion?.fitness ?? 'none'} (generation ${champion?.generation ?? '-'}); ${where}\n`);
+    return 0;
+  });
+}

@@ -1,0 +1,112 @@
+/** The trainer's reporters: a progress bar, the JSON-lines run log, and the files saved each generation. */
+import { appendFileSync } from 'node:fs';
+import cliProgress from 'cli-progress';
+import { championFileText } from '../evolution/champion-file';
+import { makeCheckpoint } from '../evolution/checkpoint';
+import type { EvolutionReporter, EvolutionRun, GenerationRecord } from '../evolution/evolution-run';
+import { writeFileAtomic } from './atomic-file';
+
+const fmt = (x: number): string => (Math.abs(x) >= 100 ? x.toFixed(1) : x.toPrecision(4));
+
+/** Generation progress on stderr: a live bar on a terminal, one line per generation otherwise. */
+export class ProgressReporter implements EvolutionReporter {
+  private readonly bar: cliProgress.SingleBar | null;
+  private started = 0;
+  private genStarted = 0;
+  private evaluated = 0;
+  private last: GenerationRecord | null = null;
+
+  constructor(private readonly untilGeneration: number, private readonly firstGeneration: number) {
+    this.bar = process.stderr.isTTY
+      ? new cliProgress.SingleBar(
+          {
+            stream: process.stderr,
+            format: 'gen {gen}/{gens} [{bar}] {value}/{total} | {rate} eval/s | ETA {eta_run} | best {best} mean {mean} | species {species}',
+            hideCursor: true,
+            clearOnComplete: false,
+          },
+          cliProgress.Presets.shades_classic,
+        )
+      : null;
+  }
+
+  onGenerationStart(generation: number, genomes: readonly unknown[]): void {
+    const now = performance.now();
+    if (this.started === 0) this.started = now;
+    this.genStarted = now;
+    const payload = this.payload(generation);
+    if (this.bar) {
+      if (generation === this.firstGeneration) this.bar.start(genomes.length, 0, payload);
+      else this.bar.setTotal(genomes.length);
+      this.bar.update(0, payload);
+    }
+  }
+
+  onProgress(done: number): void {
+    if (!this.bar || done === 0) return;
+    this.evaluated++;
+    this.bar.update(done, this.payload(this.last ? this.last.generation + 1 : this.firstGeneration));
+  }
+
+  onGenerationEnd(record: GenerationRecord): void {
+    this.last = record;
+    if (!this.bar) {
+      const secs = (performance.now() - this.genStarted) / 1000;
+      process.stderr.write(
+        `gen ${record.generation + 1}/${this.untilGeneration}  best ${fmt(record.best)}  mean ${fmt(record.mean)}  ` +
+          `species ${record.speciesCount}  ${secs.toFixed(1)} s  ${(record.species.reduce((a, s) => a + s[1], 0) / secs).toFixed(2)} eval/s\n`,
+      );
+    }
+  }
+
+  stop(): void {
+    this.bar?.stop();
+  }
+
+  private payload(generation: number): Record<string, string | number> {
+    const elapsed = (performance.now() - this.started) / 1000;
+    const rate = elapsed > 0 ? this.evaluated / elapsed : 0;
+    const gensDone = generation - this.firstGeneration;
+    const etaS = gensDone > 0 ? (elapsed / gensDone) * (this.untilGeneration - generation) : NaN;
+    return {
+      gen: generation + 1,
+      gens: this.untilGeneration,
+      rate: rate.toFixed(2),
+      eta_run: Number.isFinite(etaS) ? formatDuration(etaS) : '--',
+      best: this.last ? fmt(this.last.best) : '--',
+      mean: this.last ? fmt(this.last.mean) : '--',
+      species: this.last ? this.last.speciesCount : '--',
+    };
+  }
+}
+
+function formatDuration(s: number): string {
+  const m = Math.floor(s / 60);
+  return m > 0 ? `${m}m${Math.round(s % 60)}s` : `${Math.round(s)}s`;
+}
+
+/** One JSON line per generation, with the wall time of its evaluation. */
+export class RunLogReporter implements EvolutionReporter {
+  private genStarted = 0;
+  constructor(private readonly path: string) {}
+
+  onGenerationStart(): void {
+    this.genStarted = performance.now();
+  }
+
+  onGenerationEnd(record: GenerationRecord): void {
+    const evalSeconds = (performance.now() - this.genStarted) / 1000;
+    appendFileSync(this.path, `${JSON.stringify({ ...record, evalSeconds: Number(evalSeconds.toFixed(3)) })}\n`);
+  }
+}
+
+/** After every generation: the checkpoint and the champion so far, each written atomically. */
+export class SaveReporter implements EvolutionReporter {
+  constructor(private readonly championPath: string, private readonly checkpointPath: string) {}
+
+  onGenerationEnd(_record: GenerationRecord, run: EvolutionRun): void {
+    writeFileAtomic(this.checkpointPath, `${JSON.stringify(makeCheckpoint(run))}\n`);
+    const champion = run.champion();
+    if (champion) writeFileAtomic(this.championPath, championFileText(champion, run.settings, { source: 'spider-evolution train' }));
+  }
+}

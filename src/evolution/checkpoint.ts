@@ -1,0 +1,68 @@
+/**
+ * Checkpoints: the whole state of a run between two generations (settings, population with its
+ * RNG state, the log so far) as versioned JSON. Resuming from one continues exactly as the
+ * uninterrupted run would have. Loading validates and names what is wrong.
+ */
+import { z } from 'zod';
+import { Population } from '../core/neat/population';
+import { EvolutionRun, type GenerationRecord } from './evolution-run';
+import { parseRunSettings } from './run-settings';
+
+export const CHECKPOINT_FORMAT = 'spider-evolution/checkpoint';
+export const CHECKPOINT_VERSION = 1;
+
+export interface Checkpoint {
+  format: typeof CHECKPOINT_FORMAT;
+  version: typeof CHECKPOINT_VERSION;
+  settings: unknown;
+  population: unknown;
+  history: GenerationRecord[];
+}
+
+const envelopeSchema = z.strictObject({
+  format: z.literal(CHECKPOINT_FORMAT),
+  version: z.literal(CHECKPOINT_VERSION),
+  settings: z.record(z.string(), z.unknown()),
+  population: z.record(z.string(), z.unknown()),
+  history: z.array(z.record(z.string(), z.unknown())),
+});
+
+export function makeCheckpoint(run: EvolutionRun): Checkpoint {
+  return {
+    format: CHECKPOINT_FORMAT,
+    version: CHECKPOINT_VERSION,
+    settings: run.settings,
+    population: run.populationState,
+    history: [...run.history],
+  };
+}
+
+/** Parses a checkpoint file's text into a run ready to go on; throws naming what is wrong. */
+export function restoreCheckpoint(text: string, file = 'checkpoint'): EvolutionRun {
+  let json: unknown;
+  try {
+    json = JSON.parse(text);
+  } catch (e) {
+    throw new Error(`${file}: not valid JSON (${(e as Error).message}); is the file truncated?`);
+  }
+  const env = envelopeSchema.safeParse(json);
+  if (!env.success) {
+    const problems = env.error.issues.map((i) => `${i.path.join('.') || '(file)'}: ${i.message}`);
+    throw new Error(`${file}: not a ${CHECKPOINT_FORMAT} v${CHECKPOINT_VERSION} file:\n  ${problems.join('\n  ')}`);
+  }
+  const settings = parseRunSettings(env.data.settings);
+  let population: Population;
+  try {
+    population = Population.fromJSON(env.data.population);
+  } catch (e) {
+    throw new Error(`${file}: population: ${(e as Error).message}`);
+  }
+  if (JSON.stringify(population.settings) !== JSON.stringify(settings.neat)) {
+    throw new Error(`${file}: the population's NEAT settings differ from the run settings`);
+  }
+  if (population.evaluated) throw new Error(`${file}: saved mid-generation (the generation was scored but not bred)`);
+  if (env.data.history.length !== population.generation) {
+    throw new Error(`${file}: history has ${env.data.history.length} generations, the population is at generation ${population.generation}`);
+  }
+  return EvolutionRun.restore(settings, population, env.data.history as unknown as GenerationRecord[]);
+}

@@ -1,0 +1,90 @@
+/**
+ * The one evaluation code path: genome → substrate network → episode(s) → fitness. It runs as a
+ * worker job handler (Web Worker, Node worker thread) and in-process (SerialEvaluator) alike, and
+ * is a pure function of (genome, run settings, generation): every episode's seed derives from
+ * (run seed, generation, genome id, trial), never from which worker ran it.
+ */
+import { SubstrateDecoder } from '../core/hyperneat/decode';
+import { NetworkController } from '../core/hyperneat/network-controller';
+import { connectionCount } from '../core/network/network-data';
+import type { GenomeData } from '../core/neat/genome-types';
+import { evaluationSeed } from '../core/rng/rng';
+import { runEpisode, type EpisodeEnd, type EpisodeSummary } from '../sim/episode';
+import { createTask } from '../sim/tasks/registry';
+import { parseRunSettings, type RunSettings } from './run-settings';
+
+export interface GenomeJob {
+  /** The genome's id (results are keyed by it). */
+  id: number;
+  generation: number;
+  genome: GenomeData;
+}
+
+export interface TrialOutcome {
+  seed: number;
+  fitness: number;
+  end: EpisodeEnd;
+  reason: string | null;
+  summary: EpisodeSummary;
+}
+
+export interface GenomeEvaluation {
+  fitness: number;
+  connections: number;
+  trials: TrialOutcome[];
+}
+
+/** What one worker derives once from the run settings and reuses for every job. */
+export interface PreparedEvaluation {
+  settings: RunSettings;
+  decoder: SubstrateDecoder;
+}
+
+export function prepareEvaluation(settings: RunSettings): PreparedEvaluation {
+  return { settings, decoder: new SubstrateDecoder(settings.substrate) };
+}
+
+export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): GenomeEvaluation {
+  const { settings, decoder } = prep;
+  const network = decoder.decode(job.genome);
+  const controller = new NetworkController(network, settings.controller);
+  const trials: TrialOutcome[] = [];
+  for (let trial = 0; trial < settings.evaluation.trials; trial++) {
+    const seed = evaluationSeed(settings.seed, job.generation, job.id, trial);
+    const r = runEpisode(controller, settings.task, seed, {
+      spider: settings.spider,
+      perturbation: settings.evaluation.perturbation,
+    });
+    trials.push({ seed, fitness: r.fitness, end: r.end, reason: r.reason, summary: r.summary });
+  }
+  return { fitness: aggregateFitness(trials, settings), connections: connectionCount(network), trials };
+}
+
+function aggregateFitness(trials: readonly TrialOutcome[], settings: RunSettings): number {
+  const worst = createTask(settings.task).worstFitness;
+  const values = trials.map((t) => (Number.isFinite(t.fitness) ? t.fitness : worst));
+  if (settings.evaluation.aggregate === 'min') return Math.min(...values);
+  return values.reduce((a, b) => a + b, 0) / values.length;
+}
+
+// ---- the worker job handler (see workers/registry.ts) ----
+
+const prepared = new WeakMap<object, PreparedEvaluation>();
+
+function preparedFor(context: unknown): PreparedEvaluation {
+  const key = context as object;
+  let prep = prepared.get(key);
+  if (!prep) {
+    prep = prepareEvaluation(parseRunSettings(context));
+    prepared.set(key, prep);
+  }
+  return prep;
+}
+
+export function setup(context: unknown): void {
+  preparedFor(context);
+}
+
+export function handle(context: unknown, job: GenomeJob): GenomeEvaluation {
+  return evaluateGenomeWith(preparedFor(context), job);
+}

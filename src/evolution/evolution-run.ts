@@ -1,0 +1,157 @@
+/**
+ * The evolution loop over a batch evaluator. It only sees `BatchEvaluator.evaluate(jobs)`;
+ * progress, logs, autosave and checkpoints are reporters it calls. It does no I/O, reads no clock
+ * and draws every random number from the population's seeded generator, so a run is a pure
+ * function of its settings — whatever evaluator (serial, 1 or N workers) ran its genomes.
+ */
+import { Rng } from '../core/rng/rng';
+import type { GenomeData } from '../core/neat/genome-types';
+import { Population, type PopulationStats } from '../core/neat/population';
+import { createTask } from '../sim/tasks/registry';
+import type { BatchEvaluator, Outcome } from './batch-evaluator';
+import type { GenomeEvaluation, GenomeJob } from './evaluate-genome';
+import { cppnGenomeInit, parseRunSettings, type RunSettings } from './run-settings';
+
+export type GenomeEvaluator = BatchEvaluator<GenomeJob, GenomeEvaluation>;
+
+/** One generation's outcome: the run log's line. */
+export interface GenerationRecord {
+  generation: number;
+  best: number;
+  mean: number;
+  median: number;
+  bestGenomeId: number;
+  speciesCount: number;
+  compatThreshold: number;
+  /** [species id, size] per species, in the population's order. */
+  species: [number, number][];
+  /** Episodes simulated this generation. */
+  episodes: number;
+  /** Genomes whose evaluation failed, with why (they got the task's worst fitness). */
+  failures: { id: number; reason: string }[];
+  /** The best genome's replay figures (first trial). */
+  bestSummary: GenomeEvaluation['trials'][number]['summary'] | null;
+}
+
+export interface Champion {
+  genome: GenomeData;
+  fitness: number;
+  generation: number;
+}
+
+export interface EvolutionReporter {
+  onGenerationStart?(generation: number, genomes: readonly GenomeData[]): void;
+  onProgress?(done: number, total: number): void;
+  /** After the generation was scored and the next one bred; `run` is ready to checkpoint. */
+  onGenerationEnd?(record: GenerationRecord, run: EvolutionRun): void | Promise<void>;
+}
+
+export class EvolutionRun {
+  private constructor(
+    readonly settings: RunSettings,
+    private readonly population: Population,
+    private readonly records: GenerationRecord[],
+  ) {}
+
+  static create(settings: RunSettings): EvolutionRun {
+    const s = parseRunSettings(settings);
+    const population = Population.create(s.neat, cppnGenomeInit(s.substrate), new Rng(s.seed));
+    return new EvolutionRun(s, population, []);
+  }
+
+  /** Continues from saved state (see checkpoint.ts, which validates it). */
+  static restore(settings: RunSettings, population: Population, records: readonly GenerationRecord[]): EvolutionRun {
+    return new EvolutionRun(settings, population, [...records]);
+  }
+
+  /** The generation awaiting evaluation. */
+  get generation(): number {
+    return this.population.generation;
+  }
+
+  get genomes(): readonly GenomeData[] {
+    return this.population.genomes;
+  }
+
+  get history(): readonly GenerationRecord[] {
+    return this.records;
+  }
+
+  get populationState(): ReturnType<Population['toJSON']> {
+    return this.population.toJSON();
+  }
+
+  /** The fittest genome over all generations so far. */
+  champion(): Champion | null {
+    const best = this.population.bestEver;
+    return best ? { genome: best.genome, fitness: best.fitness, generation: best.generation } : null;
+  }
+
+  /** Evaluates the current generation, breeds the next, and tells the reporters. */
+  async step(evaluator: GenomeEvaluator, reporters: readonly EvolutionReporter[] = [], signal?: AbortSignal): Promise<GenerationRecord> {
+    const generation = this.population.generation;
+    const genomes = this.population.genomes;
+    for (const r of reporters) r.onGenerationStart?.(generation, genomes);
+    const jobs: GenomeJob[] = genomes.map((genome) => ({ id: genome.id, generation, genome }));
+    const outcomes = await evaluator.evaluate(jobs, {
+      signal,
+      onProgress: (done, total) => {
+        for (const r of reporters) r.onProgress?.(done, total);
+      },
+    });
+    const record = this.score(generation, outcomes);
+    this.population.epoch();
+    this.records.push(record);
+    for (const r of reporters) await r.onGenerationEnd?.(record, this);
+    return record;
+  }
+
+  private score(generation: number, outcomes: ReadonlyMap<number, Outcome<GenomeEvaluation>>): GenerationRecord {
+    const worst = createTask(this.settings.task).worstFitness;
+    const fitness = new Map<number, number>();
+    const failures: { id: number; reason: string }[] = [];
+    let episodes = 0;
+    for (const g of this.population.genomes) {
+      const o = outcomes.get(g.id);
+      if (!o || !o.ok) {
+        failures.push({ id: g.id, reason: o ? o.reason : 'no outcome' });
+        fitness.set(g.id, worst);
+        continue;
+      }
+      episodes += o.result.trials.length;
+      const f = o.result.fitness;
+      if (Number.isFinite(f)) fitness.set(g.id, f);
+      else {
+        failures.push({ id: g.id, reason: `fitness ${f}` });
+        fitness.set(g.id, worst);
+      }
+    }
+    this.population.tell(fitness);
+    const stats: PopulationStats = this.population.stats();
+    const best = outcomes.get(stats.bestGenomeId);
+    return {
+      generation,
+      best: stats.best,
+      mean: stats.mean,
+      median: stats.median,
+      bestGenomeId: stats.bestGenomeId,
+      speciesCount: stats.speciesCount,
+      compatThreshold: stats.compatThreshold,
+      species: stats.species.map((s) => [s.id, s.size]),
+      episodes,
+      failures,
+      bestSummary: best?.ok ? (best.result.trials[0]?.summary ?? null) : null,
+    };
+  }
+}
+
+/** Runs generations until `untilGeneration` generations have been evaluated (or the signal aborts between them). */
+export async function evolve(
+  run: EvolutionRun,
+  evaluator: GenomeEvaluator,
+  opts: { untilGeneration: number; reporters?: readonly EvolutionReporter[]; signal?: AbortSignal },
+): Promise<void> {
+  while (run.generation < opts.untilGeneration && !opts.signal?.aborted) {
+    await run.step(evaluator, opts.reporters ?? [], opts.signal);
+  }
+}

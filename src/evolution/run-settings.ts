@@ -1,0 +1,114 @@
+/**
+ * The settings of one evolution run: everything a worker needs to evaluate a genome, and
+ * everything a checkpoint needs to go on. Plain JSON-able data; each part is validated by its
+ * owner (task, NEAT, substrate, controller, spider) and every problem is reported at once.
+ */
+import { z } from 'zod';
+import { Activation } from '../core/cppn/activation';
+import { parseNetworkControllerSettings, type NetworkControllerSettings } from '../core/hyperneat/network-controller';
+import { THESIS_STANDER_SUBSTRATE, THESIS_SUBSTRATE, substrateProblems, type Substrate } from '../core/hyperneat/substrate';
+import { THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS } from '../core/neat/presets';
+import { validateNeatSettings, type NeatSettings } from '../core/neat/settings';
+import type { GenomeInit } from '../core/neat/genome';
+import { spiderOptionsSchema, type SpiderOptions } from '../sim/physics/options';
+import { parseTaskSettings, type TaskName, type TaskSettings } from '../sim/tasks/registry';
+
+export const RUN_SETTINGS_VERSION = 1;
+
+const evaluationSchema = z.strictObject({
+  /** Episodes per genome, each with its own seed; their fitness is aggregated. */
+  trials: z.number().int().min(1).max(64).default(1),
+  /** 'mean' rewards the typical episode, 'min' the worst one (robustness). */
+  aggregate: z.enum(['mean', 'min']).default('mean'),
+  /** Varied start poses (after the preparation): each joint offset by up to ±jointAngle rad. */
+  perturbation: z.strictObject({ jointAngle: z.number().min(0).max(3), seconds: z.number().min(0).max(10) }).nullable().default(null),
+});
+export type EvaluationSettings = z.output<typeof evaluationSchema>;
+
+export interface RunSettings {
+  version: typeof RUN_SETTINGS_VERSION;
+  /** The run seed: NEAT's generator and every evaluation seed derive from it. */
+  seed: number;
+  task: TaskSettings;
+  neat: NeatSettings;
+  substrate: Substrate;
+  controller: NetworkControllerSettings;
+  evaluation: EvaluationSettings;
+  /** Physics options for every episode (defaults when empty). */
+  spider: SpiderOptions;
+}
+
+const KNOWN_KEYS = ['version', 'seed', 'task', 'neat', 'substrate', 'controller', 'evaluation', 'spider'] as const;
+
+/** Validates run settings; throws one error that lists every problem by path. */
+export function parseRunSettings(input: unknown): RunSettings {
+  const problems: string[] = [];
+  if (typeof input !== 'object' || input === null || Array.isArray(input)) throw new Error('run settings: expected an object');
+  const raw = input as Record<string, unknown>;
+  for (const key of Object.keys(raw)) if (!(KNOWN_KEYS as readonly string[]).includes(key)) problems.push(`${key}: unknown setting`);
+  if (raw.version !== RUN_SETTINGS_VERSION) problems.push(`version: expected ${RUN_SETTINGS_VERSION}, got ${JSON.stringify(raw.version)}`);
+  if (typeof raw.seed !== 'number' || !Number.isSafeInteger(raw.seed) || raw.seed < 0) problems.push('seed: expected a non-negative integer');
+
+  const task = parseTaskSettings(raw.task);
+  if (!task.ok) problems.push(...task.problems.map((p) => `task.${p}`));
+  const neat = validateNeatSettings(raw.neat);
+  if (!neat.ok) problems.push(...neat.problems.map((p) => `neat.${p}`));
+  problems.push(...substrateProblems(raw.substrate as Substrate).map((p) => `substrate: ${p}`));
+  let controller: NetworkControllerSettings | null = null;
+  try {
+    controller = parseNetworkControllerSettings(raw.controller ?? {});
+  } catch (e) {
+    problems.push(`controller: ${(e as Error).message}`);
+  }
+  const evaluation = evaluationSchema.safeParse(raw.evaluation ?? {});
+  if (!evaluation.success) problems.push(...evaluation.error.issues.map((i) => `evaluation.${i.path.join('.')}: ${i.message}`));
+  const spider = spiderOptionsSchema.safeParse(raw.spider ?? {});
+  if (!spider.success) problems.push(...spider.error.issues.map((i) => `spider.${i.path.join('.')}: ${i.message}`));
+
+  if (problems.length > 0 || !task.ok || !neat.ok || !controller || !evaluation.success || !spider.success) {
+    throw new Error(`invalid run settings:\n  ${problems.join('\n  ')}`);
+  }
+  return {
+    version: RUN_SETTINGS_VERSION,
+    seed: raw.seed as number,
+    task: task.settings,
+    neat: neat.settings,
+    substrate: raw.substrate as Substrate,
+    controller,
+    evaluation: evaluation.data,
+    spider: (raw.spider ?? {}) as SpiderOptions,
+  };
+}
+
+/** CPPN inputs [x1, y1, z1, x2, y2, z2] + bias; outputs: link expression, weight. */
+export function cppnGenomeInit(substrate: Substrate): GenomeInit {
+  const dims = substrate.inputs[0]?.length ?? 3;
+  return { numInputs: dims * 2 + 1, numOutputs: 2, outputActivation: Activation.SignedSine, hiddenActivation: Activation.SignedGauss };
+}
+
+export interface RunSettingsOverrides {
+  seed?: number;
+  populationSize?: number;
+  task?: Record<string, unknown>;
+  neat?: Partial<NeatSettings>;
+  controller?: Partial<NetworkControllerSettings>;
+  evaluation?: Partial<EvaluationSettings>;
+  spider?: SpiderOptions;
+}
+
+/** The thesis's setup for a task (its champion's substrate and NEAT settings), with overrides. */
+export function defaultRunSettings(task: TaskName, o: RunSettingsOverrides = {}): RunSettings {
+  const stand = task === 'stand';
+  const neat = { ...(stand ? THESIS_STANDER_NEAT_SETTINGS : THESIS_NEAT_SETTINGS), ...o.neat };
+  if (o.populationSize !== undefined) neat.populationSize = o.populationSize;
+  return parseRunSettings({
+    version: RUN_SETTINGS_VERSION,
+    seed: o.seed ?? 1,
+    task: { ...o.task, task },
+    neat,
+    substrate: stand ? THESIS_STANDER_SUBSTRATE : THESIS_SUBSTRATE,
+    controller: { activationsPerStep: stand ? 4 : 8, recurrentState: 'flush', ...o.controller },
+    evaluation: { ...o.evaluation },
+    spider: { ...o.spider },
+  });
+}
