@@ -30,15 +30,21 @@ function start(): void {
 
   const poses = new Float64Array(core.current.bodyCount * 7);
   let restarts = core.restarts;
+  let lastDrawnTime = Number.NaN;
   const frame = (wallTime: number, wallDt: number): void => {
     const t0 = performance.now();
     core.frame(wallTime, wallDt);
-    if (core.restarts !== restarts) {
+    const restarted = core.restarts !== restarts;
+    if (restarted) {
       restarts = core.restarts; // reset or a new session: snap the camera back to the spider
       scene.jumpTo(core.sternum);
     }
-    core.current.readBodyPoses(poses);
-    scene.draw(poses, core.sternum, wallDt);
+    // Any step (played, single-stepped, from the test hook) moves the clock: then redraw.
+    const simTime = core.current.time;
+    const simChanged = restarted || simTime !== lastDrawnTime;
+    lastDrawnTime = simTime;
+    if (simChanged) core.current.readBodyPoses(poses);
+    scene.draw(poses, core.sternum, wallDt, simChanged);
     panel.update(wallDt);
     core.frames.record(performance.now() - t0);
     for (const cb of frameCallbacks) cb();

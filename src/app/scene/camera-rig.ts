@@ -12,8 +12,8 @@ const FOLLOW_RATE = 0.15;
 export interface CameraRig {
   readonly camera: THREE.PerspectiveCamera;
   follow: boolean;
-  /** Per frame: the point to follow (the sternum) and the wall seconds since the last frame. */
-  update(x: number, y: number, z: number, wallDt: number): void;
+  /** Per frame: the point to follow (the sternum) and the wall seconds since the last frame. True if the camera moved. */
+  update(x: number, y: number, z: number, wallDt: number): boolean;
   /** Puts the orbit centre on this point at once (after a reset). */
   jumpTo(x: number, y: number, z: number): void;
   setAspect(aspect: number): void;
@@ -40,14 +40,19 @@ export function createCameraRig(dom: HTMLElement): CameraRig {
     camera,
     follow: true,
     update(x, y, z, wallDt) {
+      let moved = false;
       if (this.follow) {
         goal.set(x, Math.max(0.5, y * 0.8), z);
         const k = 1 - Math.pow(1 - FOLLOW_RATE, Math.max(0, wallDt) * 60);
         delta.subVectors(goal, controls.target).multiplyScalar(k);
-        controls.target.add(delta);
-        camera.position.add(delta);
+        if (delta.lengthSq() > 1e-12) {
+          controls.target.add(delta);
+          camera.position.add(delta);
+          moved = true;
+        }
       }
-      controls.update();
+      // update() is true while the user drags or the orbit's damping is still settling.
+      return controls.update() || moved;
     },
     jumpTo(x, y, z) {
       goal.set(x, Math.max(0.5, y * 0.8), z);

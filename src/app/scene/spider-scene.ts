@@ -11,8 +11,12 @@ import { createViewport } from './viewport';
 export interface SpiderScene {
   readonly camera: CameraRig;
   readonly canvas: HTMLCanvasElement;
-  /** Pose the meshes, move camera and sun with the sternum, render one frame. */
-  draw(poses: Float64Array, sternum: { x: number; y: number; z: number }, wallDt: number): void;
+  /**
+   * Pose the meshes, move camera and sun with the sternum, and render — but only when something
+   * changed (`simChanged`, the camera moved, the canvas resized): a paused app draws nothing.
+   * Returns whether it rendered.
+   */
+  draw(poses: Float64Array, sternum: { x: number; y: number; z: number }, wallDt: number, simChanged: boolean): boolean;
   /** Snap the camera to the sternum (after a reset). */
   jumpTo(sternum: { x: number; y: number; z: number }): void;
   dispose(): void;
@@ -24,19 +28,27 @@ export function createSpiderScene(container: HTMLElement, bodies: readonly BodyV
   const spider = createSpiderView(bodies);
   stage.scene.add(spider.group);
   const camera = createCameraRig(viewport.canvas);
-  viewport.onResize((aspect) => camera.setAspect(aspect));
+  let dirty = true;
+  viewport.onResize((aspect) => {
+    camera.setAspect(aspect);
+    dirty = true;
+  });
 
   return {
     camera,
     canvas: viewport.canvas,
-    draw(poses, sternum, wallDt) {
+    draw(poses, sternum, wallDt, simChanged) {
+      const moved = camera.update(sternum.x, sternum.y, sternum.z, wallDt);
+      if (!(dirty || simChanged || moved)) return false;
+      dirty = false;
       spider.update(poses);
-      camera.update(sternum.x, sternum.y, sternum.z, wallDt);
       stage.follow(sternum.x, 0, sternum.z);
       viewport.render(stage.scene, camera.camera);
+      return true;
     },
     jumpTo(sternum) {
       camera.jumpTo(sternum.x, sternum.y, sternum.z);
+      dirty = true;
     },
     dispose() {
       spider.dispose();
