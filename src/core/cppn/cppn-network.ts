@@ -19,7 +19,10 @@
  * `evaluate` allocates nothing.
  */
 import { activate } from './activation';
-import { NeuronType, type GenomeData } from '../neat/genome-types';
+import type { GenomeData } from '../neat/genome-types';
+import { buildGraph, feedingOrder, hasCycle, multineatDepth, type CppnGraph } from './cppn-graph';
+
+export { multineatDepth } from './cppn-graph';
 
 /** MultiNEAT activates a looped CPPN this many times per query (BuildHyperNEATPhenotype). */
 export const MULTINEAT_LOOPED_ACTIVATIONS = 8;
@@ -57,143 +60,6 @@ export interface CppnNetwork {
   evaluate(inputs: ArrayLike<number>, outputs: Float64Array): void;
 }
 
-/** The genome's graph as index arrays; shared by the compiled network and the depth. */
-interface Graph {
-  n: number;
-  inputs: number[]; // neuron indices of input and bias neurons, gene order
-  outputs: number[];
-  isInput: boolean[];
-  isBias: boolean[];
-  incoming: number[][]; // per neuron: its link indices in gene order (none for inputs)
-  from: number[]; // per link: source neuron index
-}
-
-function buildGraph(genome: GenomeData): Graph {
-  const n = genome.neurons.length;
-  const indexOf = new Map<number, number>();
-  genome.neurons.forEach((neuron, idx) => {
-    if (indexOf.has(neuron.id)) throw new Error(`CPPN genome ${genome.id}: duplicate neuron id ${neuron.id}`);
-    indexOf.set(neuron.id, idx);
-  });
-  const isInput = genome.neurons.map((g) => g.type === NeuronType.Input || g.type === NeuronType.Bias);
-  const isBias = genome.neurons.map((g) => g.type === NeuronType.Bias);
-  const inputs: number[] = [];
-  const outputs: number[] = [];
-  genome.neurons.forEach((g, idx) => {
-    if (isInput[idx]) inputs.push(idx);
-    else if (g.type === NeuronType.Output) outputs.push(idx);
-  });
-  const incoming: number[][] = Array.from({ length: n }, () => []);
-  const from: number[] = [];
-  genome.links.forEach((link, li) => {
-    const s = indexOf.get(link.from);
-    const t = indexOf.get(link.to);
-    if (s === undefined || t === undefined) {
-      throw new Error(`CPPN genome ${genome.id}: link ${link.innovation} (${link.from}→${link.to}) has a missing neuron`);
-    }
-    from.push(s);
-    if (!isInput[t]) incoming[t]!.push(li);
-  });
-  return { n, inputs, outputs, isInput, isBias, incoming, from };
-}
-
-/** Cycle test over every link (links into inputs included), as MultiNEAT's Graph::IsCyclic. */
-function hasCycle(genome: GenomeData, g: Graph): boolean {
-  const indexOf = new Map<number, number>();
-  genome.neurons.forEach((neuron, idx) => indexOf.set(neuron.id, idx));
-  const out: number[][] = Array.from({ length: g.n }, () => []);
-  for (const link of genome.links) out[indexOf.get(link.from)!]!.push(indexOf.get(link.to)!);
-  const state = new Uint8Array(g.n); // 0 new, 1 on stack, 2 done
-  const stack: number[] = [];
-  const cursor = new Int32Array(g.n);
-  for (let root = 0; root < g.n; root++) {
-    if (state[root] !== 0) continue;
-    stack.push(root);
-    state[root] = 1;
-    while (stack.length > 0) {
-      const v = stack[stack.length - 1]!;
-      const next = out[v]!;
-      if (cursor[v]! < next.length) {
-        const w = next[cursor[v]!++]!;
-        if (state[w] === 1) return true;
-        if (state[w] === 0) {
-          state[w] = 1;
-          stack.push(w);
-        }
-      } else {
-        state[v] = 2;
-        stack.pop();
-      }
-    }
-  }
-  return false;
-}
-
-/**
- * MultiNEAT's Genome::CalculateDepth for an acyclic genome: the longest path (in links) from an
- * output back to an input, bias or input-less neuron; 1 when there are no hidden neurons.
- */
-export function multineatDepth(genome: GenomeData): number {
-  const g = buildGraph(genome);
-  if (genome.neurons.length === g.inputs.length + g.outputs.length) return 1;
-  if (hasCycle(genome, g)) throw new Error('multineatDepth: the CPPN has a cycle');
-  // MultiNEAT's recursion follows links into inputs too, but stops at inputs: same as ours.
-  const memo = new Map<number, number>();
-  const height = (v: number): number => {
-    if (g.isInput[v]) return 0;
-    const known = memo.get(v);
-    if (known !== undefined) return known;
-    let best = 0;
-    for (const li of g.incoming[v]!) best = Math.max(best, 1 + height(g.from[li]!));
-    memo.set(v, best);
-    return best;
-  };
-  let depth = 0;
-  for (const o of g.outputs) depth = Math.max(depth, height(o));
-  return depth;
-}
-
-/** Topological order of the non-input neurons that feed an output (outputs included). */
-function feedingOrder(g: Graph): number[] {
-  const needed = new Uint8Array(g.n);
-  const todo = [...g.outputs];
-  for (const o of todo) needed[o] = 1;
-  while (todo.length > 0) {
-    const v = todo.pop()!;
-    for (const li of g.incoming[v]!) {
-      const s = g.from[li]!;
-      if (!needed[s] && !g.isInput[s]) {
-        needed[s] = 1;
-        todo.push(s);
-      }
-    }
-  }
-  const order: number[] = [];
-  const done = new Uint8Array(g.n);
-  const visit = (root: number): void => {
-    // iterative post-order DFS over incoming links
-    const stack: [number, number][] = [[root, 0]];
-    while (stack.length > 0) {
-      const top = stack[stack.length - 1]!;
-      const [v, k] = top;
-      const inc = g.incoming[v]!;
-      if (k < inc.length) {
-        top[1] = k + 1;
-        const s = g.from[inc[k]!]!;
-        if (!g.isInput[s] && !done[s]) stack.push([s, 0]);
-      } else {
-        stack.pop();
-        if (!done[v]) {
-          done[v] = 1;
-          order.push(v);
-        }
-      }
-    }
-  };
-  for (let v = 0; v < g.n; v++) if (needed[v] && !done[v]) visit(v);
-  return order;
-}
-
 class CompiledCppn implements CppnNetwork {
   readonly inputCount: number;
   readonly outputCount: number;
@@ -215,7 +81,7 @@ class CompiledCppn implements CppnNetwork {
 
   constructor(
     genome: GenomeData,
-    g: Graph,
+    g: CppnGraph,
     nodes: number[],
     readonly acyclic: boolean,
     readonly depth: number,
@@ -298,7 +164,7 @@ export function compileCppn(genome: GenomeData, options: CppnOptions = {}): Cppn
   }
   const g = buildGraph(genome);
   if (g.outputs.length === 0) throw new Error(`CPPN genome ${genome.id} has no output neuron`);
-  const acyclic = !hasCycle(genome, g);
+  const acyclic = !hasCycle(g);
   const depth = acyclic ? multineatDepth(genome) : 0;
   if (acyclic && fixed === undefined) return new CompiledCppn(genome, g, feedingOrder(g), true, depth, 'settled');
   // synchronous: every non-input neuron, in gene order
