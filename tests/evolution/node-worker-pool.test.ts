@@ -152,7 +152,7 @@ describe('WorkerPool over Node worker threads', () => {
       const jobs = makeJobs(3);
       expect(await pool.evaluate(jobs)).toEqual(await reference(jobs, faulty.faultyContext(2)));
       const wrong = createNodeWorkerPool<Job, ProbeResult>({ handler: 'faulty', context: {}, size: 1 });
-      await expect(wrong.evaluate(jobs)).rejects.toThrow(/unknown job handler "faulty"; this worker knows: probe/);
+      await expect(wrong.evaluate(jobs)).rejects.toThrow(/unknown job handler "faulty"; this worker knows: (.*, )?probe\b/);
       await wrong.close();
     } finally {
       await pool.close();
