@@ -69,8 +69,10 @@ export const THESIS_STANDER_NEAT_SETTINGS: Readonly<NeatSettings> = Object.freez
 );
 
 /**
- * XOR: started from MultiNEAT's shipped python XOR example (steep unsigned sigmoid, A = 4.9; many
- * link additions, few neuron additions) and tuned on `xor --runs 100` (see the README).
+ * XOR: MultiNEAT's shipped python XOR example (steep unsigned sigmoid A = 4.9, roulette mutation
+ * dominated by link additions with fresh weights in [-8, 8], no crossover) at population 150, with
+ * four changes found by 100-run batches on seeds 7 and 11 (seed 1 is the reported one): neuron
+ * additions 0.001 -> 0.03, survival 0.2 -> 0.4, species 2..10 -> 4..8, starting threshold 2 -> 1.
  */
 export const XOR_NEAT_SETTINGS: Readonly<NeatSettings> = Object.freeze(
   makeNeatSettings({
@@ -78,12 +80,12 @@ export const XOR_NEAT_SETTINGS: Readonly<NeatSettings> = Object.freeze(
     dynamicCompatibility: true,
     normalizeGenomeSize: true,
     weightDiffCoeff: 0.1,
-    compatThreshold: 2.0,
+    compatThreshold: 1.0,
     youngAgeThreshold: 15,
     speciesMaxStagnation: 15,
     oldAgeThreshold: 35,
-    minSpecies: 2,
-    maxSpecies: 10,
+    minSpecies: 4,
+    maxSpecies: 8,
     recurrentProb: 0,
     overallMutationRate: 1,
     mutateWeightsProb: 0.05,
@@ -94,7 +96,7 @@ export const XOR_NEAT_SETTINGS: Readonly<NeatSettings> = Object.freeze(
     weightReplacementRate: 0.9,
     maxWeight: 8,
     minWeight: -8,
-    mutateAddNeuronProb: 0.001,
+    mutateAddNeuronProb: 0.03,
     mutateAddLinkProb: 0.3,
     mutateRemLinkProb: 0,
     minActivationA: 4.9,
@@ -102,7 +104,7 @@ export const XOR_NEAT_SETTINGS: Readonly<NeatSettings> = Object.freeze(
     activationFunctionUnsignedSigmoidProb: 1,
     crossoverRate: 0,
     multipointCrossoverRate: 0,
-    survivalRate: 0.2,
+    survivalRate: 0.4,
     allowClones: true,
   }),
 );

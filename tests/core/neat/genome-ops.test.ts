@@ -64,6 +64,14 @@ describe('innovation database', () => {
     expect(db.linkInnovation(1, 5)).toBe(102); // forgotten, but never reused
   });
 
+  it('a database for the seed genome knows its links and numbers on after them', () => {
+    const { seed } = context(1);
+    const db = InnovationDb.forGenome(seed);
+    expect(db.linkInnovation(3, 6)).toBe(7);
+    expect(db.linkInnovation(5, 6)).toBe(9);
+    expect(db.splitNeuron(1, 5, () => false)).toBe(7);
+  });
+
   it('two genomes splitting the same link in one generation get the same neuron and links', () => {
     const { ctx, seed } = context(3);
     const a = cloneGenome(seed, 1);
