@@ -23,6 +23,8 @@ export interface AppState {
   speed: number;
   /** Simulated seconds per wall second over the last wall second (0 while paused). */
   realtimeFactor: number;
+  /** The session's phase ('preparation', 'scored'), or null when it has none. */
+  phase: string | null;
   /** Why the simulation stopped, or null. */
   health: string | null;
 }
@@ -130,6 +132,7 @@ export class AppCore {
       sternum: { x: s.x, y: s.y, z: s.z },
       speed: this.speedMeter.value,
       realtimeFactor: this.rtf.value,
+      phase: this.session.phase ?? null,
       health: this._health,
     };
   }

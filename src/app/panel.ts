@@ -80,7 +80,7 @@ export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLEl
     out.rtf = s.playing ? `${s.realtimeFactor.toFixed(2)}×` : 'paused';
     out.height = s.sternum.y.toFixed(3);
     out.speed = `${s.speed.toFixed(2)} /s`;
-    out.status = s.health ?? (s.playing ? 'running' : 'paused');
+    out.status = s.health ?? `${s.playing ? 'running' : 'paused'}${s.phase === 'preparation' ? ' · preparing' : ''}`;
     for (const c of outCtls) c.updateDisplay();
     // Play and pause are one action at a time: show only the one that applies.
     playCtl.show(!s.playing);

@@ -46,3 +46,12 @@ describe('sandbox options', () => {
     expect(() => createSandboxSession({ controller: 'moonwalk' })).toThrow(/unknown controller 'moonwalk'/);
   });
 });
+
+describe('sandbox phases', () => {
+  it('prepares for one second, then runs the controller', () => {
+    const { session } = createSandboxSession({ controller: 'rest' });
+    expect(session.phase).toBe('preparation');
+    for (let i = 0; i < 60; i++) session.step();
+    expect(session.phase).toBe('scored');
+  });
+});
