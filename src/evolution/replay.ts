@@ -1,0 +1,26 @@
+/**
+ * Re-runs a genome on its task for any length: the figures `replay` prints and the app's
+ * champion replays use. The episode goes on past the task's own stopping rules (a fall, a
+ * hopeless walker), so what is measured is what the controller really does for that long.
+ */
+import { controllerFromGenome } from '../core/hyperneat/network-controller';
+import type { NetworkControllerSettings } from '../core/hyperneat/network-controller';
+import type { Substrate } from '../core/hyperneat/substrate';
+import type { GenomeData } from '../core/neat/genome-types';
+import { runEpisode, type EpisodeOptions, type EpisodeResult } from '../sim/episode';
+import { taskSettings, type TaskName } from '../sim/tasks/registry';
+
+export interface ReplayInput {
+  genome: GenomeData;
+  substrate: Substrate;
+  controller: NetworkControllerSettings;
+  /** The task settings the genome was evolved on (a genome file's `task`), or a task name. */
+  task: Record<string, unknown> | TaskName;
+  seed?: number;
+}
+
+export function replayGenome(input: ReplayInput, seconds: number, options: EpisodeOptions = {}): EpisodeResult {
+  const settings = taskSettings(typeof input.task === 'string' ? { task: input.task } : input.task);
+  const controller = controllerFromGenome(input.genome, input.substrate, input.controller);
+  return runEpisode(controller, { ...settings, seconds }, input.seed ?? 0, { ...options, seconds, ignoreTaskStop: true });
+}

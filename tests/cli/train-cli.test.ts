@@ -1,0 +1,80 @@
+// The trainer and replay commands as a user runs them: bad input stops before any work with a
+// clear message; a small run writes its champion, checkpoint and log; replay prints the figures.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, it } from 'vitest';
+
+const ROOT = new URL('../..', import.meta.url).pathname;
+const TSX = join(ROOT, 'node_modules/.bin/tsx');
+const MAIN = join(ROOT, 'src/cli/main.ts');
+let dir = '';
+
+function cli(...args: string[]): { status: number | null; stdout: string; stderr: string } {
+  const r = spawnSync(TSX, [MAIN, ...args], { cwd: dir, encoding: 'utf8', timeout: 120_000 });
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+beforeAll(() => {
+  dir = mkdtempSync(join(tmpdir(), 'spider-cli-'));
+});
+
+describe('train: bad arguments stop before any work', () => {
+  it.each([
+    [['--task', 'fly', '--out', 'x.json'], /unknown task 'fly'.*stand, walk/],
+    [['--task', 'walk', '--population', '0', '--out', 'x.json'], /--population must be an integer from 2/],
+    [['--task', 'walk'], /--out FILE is required/],
+    [['--task', 'walk', '--out', 'x.json', '--bogus'], /Unknown option '--bogus'/],
+    [['--task', 'walk', '--out', 'x.json', '--resume', 'missing.json'], /no such file 'missing.json'/],
+  ])('%j', (args, message) => {
+    const r = cli('train', ...args);
+    expect(r.status).toBe(2);
+    expect(r.stderr).toMatch(message);
+    expect(existsSync(join(dir, 'x.json'))).toBe(false);
+  });
+
+  it('rejects a checkpoint of another version, and a truncated one, naming the problem', () => {
+    writeFileSync(join(dir, 'old.json'), JSON.stringify({ format: 'spider-evolution/checkpoint', version: 99, settings: {}, population: {}, history: [] }));
+    expect(cli('train', '--resume', 'old.json', '--out', 'y.json').stderr).toMatch(/version/);
+    writeFileSync(join(dir, 'cut.json'), '{"format": "spider-evolution/checkpoint", "vers');
+    expect(cli('train', '--resume', 'cut.json', '--out', 'y.json').stderr).toMatch(/not valid JSON.*truncated/);
+    expect(existsSync(join(dir, 'y.json'))).toBe(false);
+  });
+});
+
+describe('train and replay, end to end', () => {
+  it('writes champion, checkpoint and log; resumes; refuses a checkpoint of another task', () => {
+    const r = cli('train', '--task', 'walk', '--population', '6', '--generations', '1', '--seconds', '0.2', '--workers', '0', '--out', 'w.json');
+    expect(r.stderr).toMatch(/done: 1 generations/);
+    expect(r.status).toBe(0);
+    const champion = JSON.parse(readFileSync(join(dir, 'w.json'), 'utf8'));
+    expect(champion.format).toBe('spider-evolution/genome');
+    expect(champion.task.task).toBe('walk');
+    const log = readFileSync(join(dir, 'w.log.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+    expect(log).toHaveLength(1);
+    expect(log[0]).toMatchObject({ generation: 0, episodes: 6 });
+    expect(log[0].evalSeconds).toBeGreaterThan(0);
+
+    const wrong = cli('train', '--resume', 'w.checkpoint.json', '--task', 'stand', '--out', 'w.json', '--generations', '2');
+    expect(wrong.status).toBe(2);
+    expect(wrong.stderr).toMatch(/a 'walk' run, not 'stand'/);
+
+    const resumed = cli('train', '--resume', 'w.checkpoint.json', '--out', 'w.json', '--generations', '2', '--workers', '0');
+    expect(resumed.status).toBe(0);
+    expect(readFileSync(join(dir, 'w.log.jsonl'), 'utf8').trim().split('\n')).toHaveLength(2);
+
+    const replay = JSON.parse(execFileSync(TSX, [MAIN, 'replay', 'w.json', '--seconds', '0.5', '--json'], { cwd: dir, encoding: 'utf8' }));
+    for (const key of ['distance_z', 'distance_z_at_15s', 'max_abs_x', 'fell', 'vital_contact_s', 'fitness', 'upright_s', 'drift']) {
+      expect(replay).toHaveProperty(key);
+    }
+    expect(replay.seconds).toBeCloseTo(0.5, 6);
+  });
+
+  it('replay names a broken genome file and exits non-zero', () => {
+    writeFileSync(join(dir, 'broken.json'), '{"format": "spider-evolution/genome", "version": 1}');
+    const r = cli('replay', 'broken.json');
+    expect(r.status).not.toBe(0);
+    expect(r.stderr).toMatch(/genome/);
+  });
+});
