@@ -21,4 +21,4 @@ export { Population, type PopulationStats, type SpeciesStats, type BestGenome } 
 export { parsePopulationState, POPULATION_FORMAT, type PopulationState } from './population-state';
 export type { SpeciesRecord } from './species';
 export { DEFAULT_NEAT_SETTINGS, MULTINEAT_NAMES, makeNeatSettings, validateNeatSettings, type NeatSettings, type SettingsResult } from './settings';
-export { THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS, XOR_NEAT_SETTINGS } from './presets';
+export { THESIS_CPPN_INIT, THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS, XOR_NEAT_SETTINGS } from './presets';

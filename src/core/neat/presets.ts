@@ -1,13 +1,29 @@
 /**
  * Named NEAT settings presets. Each is a complete, validated NeatSettings object.
  */
+import { Activation } from '../cppn/activation';
+import type { GenomeInit } from './genome';
 import { DEFAULT_NEAT_SETTINGS, makeNeatSettings, type NeatSettings } from './settings';
 
 /**
+ * The thesis's starting CPPN: inputs x1, y1, z1, x2, y2, z2 and the bias, fully linked to two
+ * outputs (expression, weight) with signed sine; new hidden neurons start as signed gauss.
+ */
+export const THESIS_CPPN_INIT: Readonly<GenomeInit> = Object.freeze({
+  numInputs: 7,
+  numOutputs: 2,
+  outputActivation: Activation.SignedSine,
+  hiddenActivation: Activation.SignedGauss,
+});
+
+/**
  * The thesis's settings (Table A.2, design.md §3); MultiNEAT's defaults fill the rest, except the
- * activation slope range, which the table leaves out: the champions' output neurons carry A = 3.5
- * (the middle of the range, where MultiNEAT initialises outputs) and hidden slopes between 1.1 and
- * 5.8, so we take A in [1, 6] (inferred, not stated).
+ * activation slope range, which the table leaves out. Inferred from the two champions: every
+ * output neuron carries exactly A = 3.5 (the middle of the range, where MultiNEAT initialises
+ * outputs, and never perturbed: so ActivationAMutationMaxPower kept its default 0 and
+ * MutateActivationAProb 0.1 was a no-op) and new hidden neurons drew A uniformly from the range
+ * (values 1.1 to 5.8 seen): we take A in [1, 6]. Neuron biases, which MultiNEAT's plain activation
+ * ignores, are left at the defaults (not mutated).
  */
 export const THESIS_NEAT_SETTINGS: Readonly<NeatSettings> = Object.freeze(
   makeNeatSettings({
@@ -44,7 +60,6 @@ export const THESIS_NEAT_SETTINGS: Readonly<NeatSettings> = Object.freeze(
     weightMutationMaxPower: 0.5,
     weightReplacementMaxPower: 1.0,
     mutateActivationAProb: 0.1,
-    activationAMutationMaxPower: 0.5,
     minActivationA: 1,
     maxActivationA: 6,
     mutateNeuronActivationTypeProb: 0.15,

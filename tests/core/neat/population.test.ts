@@ -6,8 +6,11 @@ import { Population } from '../../../src/core/neat/population';
 import { reproduce } from '../../../src/core/neat/reproduction';
 import { allocateOffspring, type SpeciesRecord } from '../../../src/core/neat/species';
 import { makeNeatSettings, type NeatSettings } from '../../../src/core/neat/settings';
-import { THESIS_NEAT_SETTINGS } from '../../../src/core/neat/presets';
+import { THESIS_CPPN_INIT, THESIS_NEAT_SETTINGS } from '../../../src/core/neat/presets';
 import { BUSY, INIT, context, evolvedGenomes, fitnessMap, toyFitness } from './helpers';
+
+/** Length and FNV-1a hash of the JSON state after `run(7, 8)`; update only for an intended change. */
+const GOLDEN: [number, number] = [80082, 3990014725];
 
 const SMALL: NeatSettings = makeNeatSettings({ populationSize: 40, minSpecies: 3, maxSpecies: 6, eliteFraction: 0.1 }, BUSY);
 
@@ -111,6 +114,31 @@ describe('Population', () => {
     expect(up.species.length).toBeGreaterThan(1);
     step(up);
     expect(up.compatThreshold).toBeCloseTo(0.2, 12);
+  });
+
+  it('runs the thesis preset on the thesis CPPN: valid genomes, only the allowed activations', () => {
+    const pop = Population.create(makeNeatSettings({ populationSize: 50 }, THESIS_NEAT_SETTINGS), THESIS_CPPN_INIT, new Rng(17));
+    for (let gen = 0; gen < 25; gen++) step(pop);
+    const allowed = new Set([0, 6, 9, 11]); // signed sigmoid, signed gauss, signed sine, linear
+    const all = pop.genomes;
+    for (const g of all) {
+      expect(checkGenome(g)).toEqual([]);
+      for (const n of g.neurons.slice(7)) {
+        expect(allowed.has(n.activation)).toBe(true);
+        expect(n.a).toBeGreaterThanOrEqual(1);
+        expect(n.a).toBeLessThanOrEqual(6);
+      }
+      expect(g.links.every((l) => l.weight >= -3 && l.weight <= 3)).toBe(true);
+    }
+    expect(all.some((g) => g.links.some((l) => l.recurrent))).toBe(true);
+    expect(all.some((g) => g.neurons.length > 9)).toBe(true);
+  });
+
+  it('pins one run (golden determinism)', () => {
+    const json = JSON.stringify(run(7, 8).toJSON());
+    let h = 0x811c9dc5;
+    for (let i = 0; i < json.length; i++) h = Math.imul(h ^ json.charCodeAt(i), 0x01000193) >>> 0;
+    expect([json.length, h]).toEqual(GOLDEN);
   });
 
   it('stats report best, mean, median and species', () => {
