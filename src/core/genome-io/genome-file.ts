@@ -12,6 +12,7 @@ import { NeuronType, type GenomeData } from '../neat/genome-types';
 import { canonicalJson } from './canonical-json';
 import { GenomeFileError } from './errors';
 import { genomeProblems, jsonLocator } from './genome-check';
+import { findJsonSyntaxError } from './json-syntax';
 import { GENOME_FILE_FORMAT, GENOME_FILE_VERSION, genomeFileSchema } from './genome-file-schema';
 
 export interface Provenance {
@@ -145,11 +146,10 @@ export function parseGenomeFile(text: string, file = 'genome file'): GenomeFile 
   try {
     json = JSON.parse(text);
   } catch (e) {
-    const msg = e instanceof Error ? e.message : String(e);
-    const pos = /position (\d+)/.exec(msg);
-    const where = pos ? lineColumn(text, Number(pos[1])) : lineColumn(text, text.length);
-    const truncated = /end of JSON input|Unterminated/i.test(msg) || (pos !== null && Number(pos[1]) >= text.trimEnd().length);
-    throw new GenomeFileError(file, [`${where}: ${truncated ? 'truncated JSON' : 'malformed JSON'} (${msg.replace(/\s*\(line \d+ column \d+\)/, '')})`]);
+    const err = findJsonSyntaxError(text);
+    const where = lineColumn(text, err?.offset ?? text.length);
+    const what = err ? `${err.truncated ? 'truncated JSON' : 'malformed JSON'}: ${err.message}` : `malformed JSON (${(e as Error).message})`;
+    throw new GenomeFileError(file, [`${where}: ${what}`]);
   }
   return genomeFileFromJson(json, file);
 }

@@ -76,6 +76,8 @@ describe('genome file', () => {
     expect(p).toMatch(/^line \d+, column \d+: truncated JSON/);
     const broken = text.replace('"version": 1,', '"version": 1,,');
     expect(problemsOf(broken)[0]).toMatch(/^line 3, column 16: malformed JSON/);
+    const nan = text.replace('"weight": -1.35367774', '"weight": NaN');
+    expect(problemsOf(nan)[0]).toMatch(/^line 26, column 55: malformed JSON: expected a value, found "NaN, /);
   });
 
   it('reports unsupported versions and foreign formats before anything else', () => {
@@ -123,5 +125,28 @@ describe('genome file', () => {
     const loaded = parseAnyGenome(formatGenomeFile(walkerFile()));
     expect(loaded.kind).toBe('genome-file');
     expect(loaded.genome).toEqual(walker);
+  });
+});
+
+describe('findJsonSyntaxError', () => {
+  it('agrees with JSON.parse on what is valid, and points at the first bad character', async () => {
+    const { findJsonSyntaxError } = await import('../../../src/core/genome-io/json-syntax');
+    const good = ['{}', '[]', ' {"a": [1, -2.5e3, true, false, null, "x\\"y\\u00e9"]} ', '0', '"s"'];
+    for (const t of good) expect(findJsonSyntaxError(t), t).toBeUndefined();
+    const cases: [string, number, boolean][] = [
+      ['{"a": 1,}', 8, false],
+      ['{"a" 1}', 5, false],
+      ['[1, 2', 5, true],
+      ['{"a": "unterminated', 19, true],
+      ['{"a": NaN}', 6, false],
+      ['[01]', 2, false],
+      ['{} x', 3, false],
+    ];
+    for (const [t, offset, truncated] of cases) {
+      expect(() => JSON.parse(t)).toThrow();
+      const e = findJsonSyntaxError(t);
+      expect(e?.offset, t).toBe(offset);
+      expect(e?.truncated, t).toBe(truncated);
+    }
   });
 });
