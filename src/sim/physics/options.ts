@@ -9,7 +9,7 @@ export const spiderOptionsSchema = z.strictObject({
   /** Physics substeps per control step. */
   substeps: z.number().int().min(1).max(16).default(1),
   /** Gauss–Seidel iterations per physics step. */
-  solverIterations: z.number().int().min(1).max(200).default(25),
+  solverIterations: z.number().int().min(1).max(200).default(4),
   /** 'spawn' = the thesis program's spawn (legs straight, Sternum at y = 1); 'rest' = rest pose on the ground. */
   pose: z.enum(['spawn', 'rest']).default('spawn'),
   /** Added to every body's y at build time; null = 0 for 'spawn', just clear of the ground for 'rest'. */
@@ -36,8 +36,8 @@ export const spiderOptionsSchema = z.strictObject({
   maxAngularSpeed: z.number().positive().default(1000),
   /** Solve the hinges' point, axis and limit rows exactly each iteration (tree LDLᵀ); motors stay row by row. */
   exactJoints: z.boolean().default(true),
-  /** After each physics step, move the bodies so the hinges' pivot, axis and limit errors vanish (needs exactJoints). */
-  projectJoints: z.boolean().default(true),
+  /** After each physics step, move the bodies so the hinges' pivot, axis and limit errors vanish (Newton passes; needs exactJoints). */
+  projectionPasses: z.number().int().min(0).max(8).default(2),
   /** SPOOK relaxation of the hinge rows (steps to correct a drift; lower is stiffer). */
   jointRelaxation: z.number().positive().max(100).default(4),
   /** Fraction of last step's impulse joint rows (motors, limits) start from; 0 = off. */

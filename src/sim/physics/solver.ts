@@ -11,7 +11,7 @@
  *    impulse of the same iteration);
  *  - warmStart: start each persistent (joint) row from a fraction of its last impulse.
  */
-import { ContactEquation, FrictionEquation, Solver, type Equation, type World } from 'cannon-es';
+import { ContactEquation, FrictionEquation, RotationalMotorEquation, Solver, type Equation, type World } from 'cannon-es';
 import { HINGE_ROWS, TreeSolver, type TreeHinge } from './tree-solve';
 
 export interface FlatSolverOptions {
@@ -52,6 +52,9 @@ export class FlatSolver extends Solver {
   private treeRows: Equation[] = [];
   private treeSet = new Set<Equation>();
   private res = new Float64Array(0);
+  private dv = new Float64Array(0);
+  /** Tree rows whose impulse was fixed at a bound this step (taken out of the block). */
+  private fixed = new Uint8Array(0);
   private treeConstraints: readonly { update(): void }[] = [];
   private projDx = new Float64Array(0);
   private dlTree = new Float64Array(0);
@@ -86,6 +89,7 @@ export class FlatSolver extends Solver {
     });
     this.treeSet = new Set(this.treeRows);
     this.res = new Float64Array(this.treeRows.length);
+    this.fixed = new Uint8Array(this.treeRows.length);
     this.dlTree = new Float64Array(this.treeRows.length);
   }
 
@@ -102,6 +106,7 @@ export class FlatSolver extends Solver {
     }
     if (this.vl.length < nb * 6) {
       this.vl = new Float64Array(nb * 6);
+      this.dv = new Float64Array(nb * 6);
       this.inertiaWorld = new Float64Array(nb * 9);
       this.invMass = new Float64Array(nb);
     }
@@ -286,7 +291,9 @@ export class FlatSolver extends Solver {
       (e as unknown as RowEquation).computeB(h); // refreshes the Jacobian
       let g = 0;
       let live = e.enabled;
-      if (e instanceof ContactEquation) {
+      if (e instanceof RotationalMotorEquation) {
+        live = false; // a velocity row: nothing to project
+      } else if (e instanceof ContactEquation) {
         const bi = e.bi, bj = e.bj, n = e.ni;
         g = n.x * (bj.position.x + e.rj.x - bi.position.x - e.ri.x) +
           n.y * (bj.position.y + e.rj.y - bi.position.y - e.ri.y) +
@@ -360,6 +367,18 @@ export class FlatSolver extends Solver {
     const nT = this.treeRows.length;
     tree.Jh.set(this.J.subarray(nS * 12, (nS + nT) * 12));
     for (let r = 0; r < nT; r++) tree.eps[r] = this.rowF[(nS + r) * 7 + 2]!;
+    this.fixed.fill(0);
+    // A motor and a limit on the same hinge share one axis: in the block they would be linearly
+    // dependent. Near a limit the motor leaves the block and is solved row by row (fixed = 2).
+    for (let k = 0; k + HINGE_ROWS <= nT; k += HINGE_ROWS) {
+      const motor = this.treeRows[k + 5]!;
+      const limit = this.treeRows[k + 6]!;
+      if (motor.enabled && limit.enabled) {
+        this.fixed[k + 5] = 2;
+        tree.Jh.fill(0, (k + 5) * 12, (k + 6) * 12);
+        tree.eps[k + 5] = 1;
+      }
+    }
     this.fillMass(bodies);
     tree.factor(this.invMass, this.inertiaWorld);
   }
@@ -388,50 +407,110 @@ export class FlatSolver extends Solver {
     }
   }
 
-  /** One exact block step on the tree rows; returns Σ|Δλ|. */
+  /**
+   * One exact block step on the tree rows; returns Σ|Δλ|. Bounded rows (motors, limits) whose
+   * total impulse would leave its bounds are fixed at the bound, taken out of the block, and the
+   * block is solved again (a small active-set loop), so the rest of the tree answers exactly.
+   */
   private solveTree(nS: number): number {
-    const { J, rowF, rowBody, lambda, vl, res, dlTree } = this;
+    const { J, rowF, rowBody, lambda, vl, res, dlTree, dv, fixed } = this;
+    const tree = this.tree!;
     const nT = this.treeRows.length;
-    for (let k = 0; k < nT; k++) {
-      const r = nS + k;
-      const o = r * 12;
-      const ia = rowBody[r * 2]! * 6;
-      const ib = rowBody[r * 2 + 1]! * 6;
-      let GWl = 0;
-      for (let t = 0; t < 6; t++) GWl += J[o + t]! * vl[ia + t]! + J[o + 6 + t]! * vl[ib + t]!;
-      res[k] = rowF[r * 7]! - GWl - rowF[r * 7 + 2]! * lambda[r]!;
-    }
-    this.tree!.solve(res, dlTree, vl);
     let tot = 0;
-    const { MJ } = this;
-    for (let k = 0; k < nT; k++) {
-      const r = nS + k;
-      const f = r * 7;
-      const d = dlTree[k]!;
-      const l = lambda[r]! + d;
-      tot += d > 0 ? d : -d;
-      // Bounded rows (motor, limit): project the total impulse onto its bounds and take back the excess.
-      const lo = rowF[f + 3]!;
-      const hi = rowF[f + 4]!;
-      const lc = l < lo ? lo : l > hi ? hi : l;
-      lambda[r] = lc;
-      if (lc !== l) {
-        const x = lc - l;
+    for (let k = 0; k < nT; k++) if (fixed[k] === 2) tot += this.scalarRow(nS + k);
+    for (let round = 0; round < 4; round++) {
+      for (let k = 0; k < nT; k++) {
+        if (fixed[k]) {
+          res[k] = 0;
+          continue;
+        }
+        const r = nS + k;
         const o = r * 12;
-        const m = r * 6;
         const ia = rowBody[r * 2]! * 6;
         const ib = rowBody[r * 2 + 1]! * 6;
-        const sa = rowF[f + 5]! * x;
-        const sb = rowF[f + 6]! * x;
-        for (let t = 0; t < 3; t++) {
-          vl[ia + t] = vl[ia + t]! + sa * J[o + t]!;
-          vl[ib + t] = vl[ib + t]! + sb * J[o + 6 + t]!;
-          vl[ia + 3 + t] = vl[ia + 3 + t]! + x * MJ[m + t]!;
-          vl[ib + 3 + t] = vl[ib + 3 + t]! + x * MJ[m + 3 + t]!;
-        }
+        let GWl = 0;
+        for (let t = 0; t < 6; t++) GWl += J[o + t]! * vl[ia + t]! + J[o + 6 + t]! * vl[ib + t]!;
+        res[k] = rowF[r * 7]! - GWl - rowF[r * 7 + 2]! * lambda[r]!;
       }
+      dv.fill(0);
+      tree.solve(res, dlTree, dv);
+      let violated = false;
+      for (let k = 0; k < nT; k++) {
+        if (fixed[k]) continue;
+        const r = nS + k;
+        const l = lambda[r]! + dlTree[k]!;
+        if (l < rowF[r * 7 + 3]! || l > rowF[r * 7 + 4]!) violated = true;
+      }
+      if (!violated || round === 3) {
+        for (let i = 0; i < vl.length; i++) vl[i] = vl[i]! + dv[i]!;
+        for (let k = 0; k < nT; k++) {
+          if (fixed[k]) continue;
+          const r = nS + k;
+          const d = dlTree[k]!;
+          tot += d > 0 ? d : -d;
+          const l = lambda[r]! + d;
+          const lo = rowF[r * 7 + 3]!;
+          const hi = rowF[r * 7 + 4]!;
+          const lc = l < lo ? lo : l > hi ? hi : l;
+          lambda[r] = l;
+          if (lc !== l) this.addImpulse(r, lc - l);
+        }
+        return tot;
+      }
+      // Fix the offenders at their bounds (applied directly), drop them from the block, refactor.
+      for (let k = 0; k < nT; k++) {
+        if (fixed[k]) continue;
+        const r = nS + k;
+        const l = lambda[r]! + dlTree[k]!;
+        const lo = rowF[r * 7 + 3]!;
+        const hi = rowF[r * 7 + 4]!;
+        if (l >= lo && l <= hi) continue;
+        const bound = l < lo ? lo : hi;
+        this.addImpulse(r, bound - lambda[r]!);
+        tot += Math.abs(bound - lambda[r]!);
+        fixed[k] = 1;
+        tree.Jh.fill(0, k * 12, k * 12 + 12);
+        tree.eps[k] = 1;
+      }
+      tree.factor(this.invMass, this.inertiaWorld);
     }
     return tot;
+  }
+
+  /** Plain projected Gauss–Seidel update of row r; returns |Δλ|. */
+  private scalarRow(r: number): number {
+    const { J, rowF, rowBody, lambda, vl } = this;
+    const o = r * 12;
+    const f = r * 7;
+    const ia = rowBody[r * 2]! * 6;
+    const ib = rowBody[r * 2 + 1]! * 6;
+    let GWl = 0;
+    for (let t = 0; t < 6; t++) GWl += J[o + t]! * vl[ia + t]! + J[o + 6 + t]! * vl[ib + t]!;
+    const lj = lambda[r]!;
+    let dl = rowF[f + 1]! * (rowF[f]! - GWl - rowF[f + 2]! * lj);
+    if (lj + dl < rowF[f + 3]!) dl = rowF[f + 3]! - lj;
+    else if (lj + dl > rowF[f + 4]!) dl = rowF[f + 4]! - lj;
+    this.addImpulse(r, dl);
+    return dl > 0 ? dl : -dl;
+  }
+
+  /** Applies impulse x along row r to its two bodies (λ_r += x). */
+  private addImpulse(r: number, x: number): void {
+    const { J, MJ, rowF, rowBody, lambda, vl } = this;
+    const f = r * 7;
+    const o = r * 12;
+    const m = r * 6;
+    const ia = rowBody[r * 2]! * 6;
+    const ib = rowBody[r * 2 + 1]! * 6;
+    const sa = rowF[f + 5]! * x;
+    const sb = rowF[f + 6]! * x;
+    for (let t = 0; t < 3; t++) {
+      vl[ia + t] = vl[ia + t]! + sa * J[o + t]!;
+      vl[ib + t] = vl[ib + t]! + sb * J[o + 6 + t]!;
+      vl[ia + 3 + t] = vl[ia + 3 + t]! + x * MJ[m + t]!;
+      vl[ib + 3 + t] = vl[ib + 3 + t]! + x * MJ[m + 3 + t]!;
+    }
+    lambda[r] = lambda[r]! + x;
   }
 
   private linkFriction(eqs: readonly Equation[]): void {

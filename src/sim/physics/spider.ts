@@ -95,7 +95,7 @@ class CannonSpider implements SpiderPhysics {
         built.bodies.map((b) => b.index),
         built.bodies[morphology.rootBody]!.index,
         built.hinges.map((h) => ({ child: h.bodyA.index, parent: h.bodyB.index })),
-        built.hinges.map((h) => [h.equationX, h.equationY, h.equationZ, h.rot1, h.rot2, h.limit]),
+        built.hinges.map((h) => [h.equationX, h.equationY, h.equationZ, h.rot1, h.rot2, h.motor, h.limit]),
         built.hinges,
       );
     }
@@ -164,7 +164,7 @@ class CannonSpider implements SpiderPhysics {
     for (let k = 0; k < this.settings.substeps; k++) {
       this.driveMotors();
       this.world.step(this.physicsDt); // one argument: the fixed-step, deterministic form
-      if (this.settings.projectJoints) this.solver.project(this.world);
+      for (let p = 0; p < this.settings.projectionPasses; p++) this.solver.project(this.world);
       this.contacts.collect(this.world);
     }
     this.steps++;

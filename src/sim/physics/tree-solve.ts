@@ -1,5 +1,5 @@
 /**
- * Exact solve of the hinges' rows (3 point-to-point + 2 axis-alignment + limit) in
+ * Exact solve of the hinges' rows (3 point-to-point + 2 axis-alignment + motor + limit) in
  * linear time, by sparse LDLᵀ of the KKT matrix over the body–hinge tree (Baraff, "Linear-time
  * dynamics using Lagrange multipliers", 1996):
  *
@@ -7,14 +7,14 @@
  *   [ −J  −E  ] [Δλ] = [ −r ]      i.e.  (J M⁻¹ Jᵀ + E) Δλ = r,  Δv = M⁻¹ Jᵀ Δλ,
  *
  * where r is the rows' residual and E their SPOOK regularisation (eps). Nodes are bodies (6×6
- * mass blocks) and hinges (6×6); eliminating leaves first causes no fill-in. Projected Gauss–Seidel
+ * mass blocks) and hinges (7×7); eliminating leaves first causes no fill-in. Projected Gauss–Seidel
  * alone converges slowly on a chain of light segments driven by strong motors (the whole leg's
  * inertia hides behind one light segment); this block makes the joints exact every iteration.
  */
 
-/** Rows per hinge in the tree: 3 point-to-point, 2 alignment, limit (a switched-off limit is zeroed). */
-export const HINGE_ROWS = 6;
-const MAXD = 6;
+/** Rows per hinge in the tree: 3 point-to-point, 2 alignment, motor, limit (switched-off rows are zeroed). */
+export const HINGE_ROWS = 7;
+const MAXD = 7;
 
 /** One hinge of the tree: world.bodies indices of its child and parent body. */
 export interface TreeHinge {
@@ -188,10 +188,10 @@ export class TreeSolver {
   }
 
   /**
-   * Solves for residuals `res` (HINGE_ROWS per hinge): writes Δλ into dl and adds Δv to the
-   * bodies' velocity deltas vl (6 per world body).
+   * Solves for residuals `res` (HINGE_ROWS per hinge): writes Δλ into dl and Δv into dv
+   * (6 per world body; bodies outside the tree are left alone).
    */
-  solve(res: Float64Array, dl: Float64Array, vl: Float64Array): void {
+  solve(res: Float64Array, dl: Float64Array, dv: Float64Array): void {
     const { x, L, dim, order, parentNode, nb } = this;
     const n = order.length;
     const EL = MAXD * 6;
@@ -226,7 +226,7 @@ export class TreeSolver {
     }
     for (let i = 0; i < nb; i++) {
       const w = this.bodyWorld[i]! * 6;
-      for (let r = 0; r < 6; r++) vl[w + r] = vl[w + r]! + x[i * MAXD + r]!;
+      for (let r = 0; r < 6; r++) dv[w + r] = x[i * MAXD + r]!;
     }
     for (let k = 0; k < this.nh; k++) {
       for (let r = 0; r < HINGE_ROWS; r++) dl[k * HINGE_ROWS + r] = x[(nb + k) * MAXD + r]!;
