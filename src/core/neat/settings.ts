@@ -280,3 +280,19 @@ export function makeNeatSettings(overrides: Partial<NeatSettings> = {}, base: Re
   if (!result.ok) throw new Error(`invalid NEAT settings:\n  ${result.problems.join('\n  ')}`);
   return result.settings;
 }
+
+/**
+ * Settings overrides from an object keyed by MultiNEAT's parameter names (e.g. a parsed MultiNEAT
+ * parameters file); names we do not implement are returned in `unknown`, not silently dropped.
+ */
+export function fromMultineatNames(params: Readonly<Record<string, unknown>>): { overrides: Partial<NeatSettings>; unknown: string[] } {
+  const ours = new Map(Object.entries(MULTINEAT_NAMES).map(([key, name]) => [name, key]));
+  const overrides: Record<string, unknown> = {};
+  const unknown: string[] = [];
+  for (const [name, value] of Object.entries(params)) {
+    const key = ours.get(name);
+    if (key === undefined) unknown.push(name);
+    else overrides[key] = value;
+  }
+  return { overrides: overrides as Partial<NeatSettings>, unknown };
+}

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_NEAT_SETTINGS, MULTINEAT_NAMES, makeNeatSettings, validateNeatSettings } from '../../../src/core/neat/settings';
+import { DEFAULT_NEAT_SETTINGS, MULTINEAT_NAMES, fromMultineatNames, makeNeatSettings, validateNeatSettings } from '../../../src/core/neat/settings';
 import { THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS, XOR_NEAT_SETTINGS } from '../../../src/core/neat/presets';
 
 describe('NEAT settings', () => {
@@ -53,5 +53,11 @@ describe('NEAT settings', () => {
   it('makeNeatSettings overlays and throws with the list', () => {
     expect(makeNeatSettings({ populationSize: 10 }).populationSize).toBe(10);
     expect(() => makeNeatSettings({ populationSize: -1, survivalRate: 2 })).toThrow(/populationSize[\s\S]*survivalRate/);
+  });
+
+  it('maps MultiNEAT parameter names back, reporting the ones we do not implement', () => {
+    const { overrides, unknown } = fromMultineatNames({ CompatTreshold: 2, ActivationFunction_Linear_Prob: 0.5, PopulationSize: 150, TournamentSelection: true });
+    expect(overrides).toEqual({ compatThreshold: 2, activationFunctionLinearProb: 0.5, populationSize: 150 });
+    expect(unknown).toEqual(['TournamentSelection']);
   });
 });
