@@ -154,12 +154,22 @@ export function thesisSubstrate(settings: {
   };
 }
 
+/** Freezes a substrate all the way down, so a shared preset cannot be changed by accident. */
+function deepFreeze(s: Substrate): Readonly<Substrate> {
+  for (const layer of [s.inputs, s.hidden, s.outputs]) {
+    layer.forEach((p) => Object.freeze(p));
+    Object.freeze(layer);
+  }
+  Object.freeze(s.links);
+  return Object.freeze(s);
+}
+
 /** The walking champion's substrate: signed sigmoid nodes, weights scaled by 2. */
-export const THESIS_SUBSTRATE: Readonly<Substrate> = Object.freeze(
+export const THESIS_SUBSTRATE: Readonly<Substrate> = deepFreeze(
   thesisSubstrate({ hiddenActivation: Activation.SignedSigmoid, outputActivation: Activation.SignedSigmoid, maxWeight: 2 }),
 );
 
 /** The standing champion's substrate: tanh nodes, weights scaled by 4. */
-export const THESIS_STANDER_SUBSTRATE: Readonly<Substrate> = Object.freeze(
+export const THESIS_STANDER_SUBSTRATE: Readonly<Substrate> = deepFreeze(
   thesisSubstrate({ hiddenActivation: Activation.Tanh, outputActivation: Activation.Tanh, maxWeight: 4 }),
 );

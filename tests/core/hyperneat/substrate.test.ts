@@ -29,6 +29,14 @@ describe('thesis substrate preset', () => {
     expect(substrateProblems(THESIS_SUBSTRATE)).toEqual([]);
   });
 
+  it('presets are frozen all the way down', () => {
+    expect(Object.isFrozen(THESIS_SUBSTRATE.links)).toBe(true);
+    expect(Object.isFrozen(THESIS_SUBSTRATE.inputs[0])).toBe(true);
+    expect(() => {
+      (THESIS_SUBSTRATE.links as { inputHidden: boolean }).inputHidden = false;
+    }).toThrow(TypeError);
+  });
+
   it('classifies links into the eight classes, self-loops apart', () => {
     const s = THESIS_SUBSTRATE;
     expect(linkClassOf(s, 0, 112)).toBe(0); // input→hidden
