@@ -1,7 +1,8 @@
 /**
  * Sensors: the 56-value input vector in the body-grid layout (src/core/layout/body-grid.ts).
  *
- *   misc row     pitch, roll, yaw of the sternum (slots MISC_SLOTS.pitch/roll/yaw), sin 2t, cos 2t
+ *   misc row     pitch, roll, yaw of the sternum (slots MISC_SLOTS.pitch/roll/yaw), sin ωt, cos ωt
+ *                (ω = clockRate rad/s, 2 in the thesis: a period of π s)
  *   contact row  1 where the leg's tarsus touched the ground in the last control step, else 0
  *   joint rows   each actuated joint's angle normalised to [-1, 1] around the middle of its range
  *
@@ -30,8 +31,11 @@ export type ClockMode = 'sin-cos' | 'constant';
 export interface SensorSettings {
   readonly attitude: AttitudeMode;
   readonly clock: ClockMode;
+  /** ω of the 'sin-cos' clock, rad/s (absent: 2, the thesis's sin 2t, cos 2t). */
+  readonly clockRate?: number;
 }
-export const DEFAULT_SENSOR_SETTINGS: SensorSettings = { attitude: 'normalised', clock: 'sin-cos' };
+export const DEFAULT_CLOCK_RATE = 2;
+export const DEFAULT_SENSOR_SETTINGS: SensorSettings = { attitude: 'normalised', clock: 'sin-cos', clockRate: DEFAULT_CLOCK_RATE };
 
 /** The sternum's forward, up and left axes in its own body frame. */
 export interface SternumFrame {
@@ -173,8 +177,9 @@ export function writeSensorVector(
     out[MISC_SLOTS.yaw] = _euler[2];
   }
   if (settings.clock === 'sin-cos') {
-    out[MISC_SLOTS.sin2t] = Math.sin(2 * time);
-    out[MISC_SLOTS.cos2t] = Math.cos(2 * time);
+    const w = settings.clockRate ?? DEFAULT_CLOCK_RATE;
+    out[MISC_SLOTS.sin2t] = Math.sin(w * time);
+    out[MISC_SLOTS.cos2t] = Math.cos(w * time);
   } else {
     out.fill(1, MISC_SLOTS.sin2t, LEG_COUNT);
   }

@@ -179,6 +179,25 @@ describe('the input vector', () => {
     for (const v of out) expect(v).toBeGreaterThanOrEqual(-1), expect(v).toBeLessThanOrEqual(1);
   });
 
+  it('runs the clock at clockRate rad/s (sin ωt, cos ωt), 2 when absent', () => {
+    const out = new Float64Array(SLOT_COUNT);
+    // ω = 2π (1 Hz): a quarter period in, sin is 1 and cos 0; at t = 1.75 s, sin −1 and cos 0.
+    const hz1 = { attitude: 'normalised', clock: 'sin-cos', clockRate: 2 * Math.PI } as const;
+    writeSensorVector(out, spider.restAngles, new Float64Array(8), SPAWN, 0.25, lower, upper, hz1);
+    expect(out[MISC_SLOTS.sin2t]).toBeCloseTo(1, 12);
+    expect(out[MISC_SLOTS.cos2t]).toBeCloseTo(0, 12);
+    writeSensorVector(out, spider.restAngles, new Float64Array(8), SPAWN, 1.75, lower, upper, hz1);
+    expect(out[MISC_SLOTS.sin2t]).toBeCloseTo(-1, 12);
+    expect(out[MISC_SLOTS.cos2t]).toBeCloseTo(0, 12);
+    writeSensorVector(out, spider.restAngles, new Float64Array(8), SPAWN, 0.3, lower, upper, { attitude: 'normalised', clock: 'sin-cos', clockRate: 5 });
+    expect(out[MISC_SLOTS.sin2t]).toBe(Math.sin(1.5));
+    expect(out[MISC_SLOTS.cos2t]).toBe(Math.cos(1.5));
+    // No clockRate: the thesis's 2 rad/s.
+    writeSensorVector(out, spider.restAngles, new Float64Array(8), SPAWN, 0.3, lower, upper, { attitude: 'normalised', clock: 'sin-cos' });
+    expect(out[MISC_SLOTS.sin2t]).toBe(Math.sin(0.6));
+    expect(out[MISC_SLOTS.cos2t]).toBe(Math.cos(0.6));
+  });
+
   it("has the thesis's variants: raw Euler angles and a constant clock", () => {
     const out = new Float64Array(SLOT_COUNT);
     writeSensorVector(out, spider.restAngles, new Float64Array(8), SPAWN, 2, lower, upper, { attitude: 'thesis-raw', clock: 'constant' });
