@@ -31,10 +31,15 @@ export interface SineGaitParams {
 
 const PI = Math.PI;
 
-/** Tuned on the cannon-es spider (see tests/sim/gaits/sine-gait.test.ts and the README). */
+/**
+ * Tuned on the cannon-es spider (a grid over frequency, amplitudes, femur phase and leg pattern):
+ * a calm alternating-tetrapod walk, about 7 units along +z in 10 s with under 0.35 sideways, robust
+ * to seeded start perturbations. Larger amplitudes walk faster (1 Hz, 0.8/0.6: about 14 in 10 s).
+ * The femur leads the trochanter by a quarter period: each leg lifts while it swings forward.
+ */
 export const DEFAULT_SINE_GAIT: SineGaitParams = {
-  frequency: 1,
-  amplitude: [0.35, 0.3, 0, 0, 0],
+  frequency: 0.75,
+  amplitude: [0.5, 0.4, 0, 0, 0],
   offset: [0, 0, 0, 0, 0],
   segmentPhase: [0, PI / 2, 0, 0, 0],
   legPhase: [0, PI, 0, PI, PI, 0, PI, 0],
