@@ -13,6 +13,7 @@ Cases:
   - the two thesis champions on their own substrates;
   - the walking champion with MultiNEAT's recursion limit set to 8, so that it runs 8 CPPN
     activations per query like the library version the thesis pinned (not fully settled);
+  - tests/fixtures/random/Random10Hidden.genome (a benchmark genome) on the walker's substrate;
   - two hand-made CPPNs where MultiNEAT's depth stops short of settling (we settle, so differ);
   - random CPPNs (fixed seed) of varied depth and all 14 activation functions, acyclic and
     cyclic, some with input-less hidden neurons (where MultiNEAT's depth stops short of settling),
@@ -321,6 +322,8 @@ def main():
         if champ == "Walking":
             cases.append(run_case("thesis-walking-8-activations", genome, subst, recursion_limit=8,
                                   note="recursion limit 8: 8 CPPN activations per query, as the thesis-era library"))
+    bench = parse_genome_text(open(os.path.join(ROOT, "tests", "fixtures", "random", "Random10Hidden.genome")).read())
+    cases.append(run_case("random-10-hidden-bench", bench, thesis["Walking"], note="tests/fixtures/random, used by bench:neat"))
     for name, genome in corner_cppns():
         cases.append(run_case(name, genome, thesis["Walking"], note="MultiNEAT's depth does not settle this CPPN"))
     rng = random.Random(SEED)
