@@ -52,15 +52,21 @@ export interface EpisodeOptions<S extends EpisodeSpider = EpisodeSpider> {
   seconds?: number;
   /** Keep going when the task says stop (a live session); the end reason stays 'completed'. */
   ignoreTaskStop?: boolean;
+  /**
+   * Early-termination hook, called after every scored step: a string ends the episode now
+   * ('early-stop', that string as the reason) with the task's fitness so far. For settings that
+   * must travel to workers, prefer a task's own options (walk's `hopeless` checks).
+   */
+  earlyStop?: (episode: Episode<S>) => string | null;
   /** Builds the spider (default: the cannon-es spider, createSpider). */
   spiderFactory?: (options: SpiderOptions) => S;
 }
 
 /**
- * Why an episode ended: it ran its length, the task stopped it (`reason` says why), the body went
- * NaN or exploded, the controller threw, or the caller stopped it.
+ * Why an episode ended: it ran its length, the task stopped it (`reason` says why), the earlyStop
+ * hook did, the body went NaN or exploded, the controller threw, or the caller stopped it.
  */
-export type EpisodeEnd = 'completed' | 'task' | 'unhealthy' | 'controller-error' | 'stopped';
+export type EpisodeEnd = 'completed' | 'task' | 'early-stop' | 'unhealthy' | 'controller-error' | 'stopped';
 
 export interface EpisodeResult {
   readonly task: TaskSettings['task'];
@@ -116,6 +122,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   private readonly scoredSteps: number;
   private readonly sensorSettings: SensorSettings;
   private readonly ignoreTaskStop: boolean;
+  private readonly earlyStop: ((episode: Episode<S>) => string | null) | null;
   private readonly perturbTargets: Float64Array | null;
   private readonly vitalBody: Uint8Array;
   private readonly ground: Uint8Array;
@@ -148,6 +155,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     this.dt = this.spider.controlDt;
     this.sensorSettings = { ...DEFAULT_SENSOR_SETTINGS, ...options.sensors };
     this.ignoreTaskStop = options.ignoreTaskStop ?? false;
+    this.earlyStop = options.earlyStop ?? null;
     this.frame = sternumFrameFromSpawn(this.spider.sternumQuaternion(this.q));
 
     const seconds = options.seconds ?? this.settings.seconds;
@@ -315,7 +323,12 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
       this.row.vital = info.vitalContact;
       this.trace.record(time, this.row, this.poses);
     }
-    if (verdict === 'stop' && !this.ignoreTaskStop) this.finish('task', this.task.stopReason ?? 'stopped by the task');
+    if (verdict === 'stop' && !this.ignoreTaskStop) {
+      this.finish('task', this.task.stopReason ?? 'stopped by the task');
+      return false;
+    }
+    const early = this.earlyStop ? this.earlyStop(this) : null;
+    if (early !== null) this.finish('early-stop', early);
     else if (this.scored >= this.scoredSteps) this.finish('completed', null);
     return !this.done;
   }

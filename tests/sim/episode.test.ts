@@ -107,6 +107,18 @@ describe('episode phases and the control loop', () => {
     expect([on.end, on.steps]).toEqual(['completed', 60]);
   });
 
+  it('runs an early-stop hook after every scored step', () => {
+    const { options } = withFake((s, k) => (s.position = { x: 0, y: 1, z: 0.1 * k }));
+    const seen: number[] = [];
+    const r = runEpisode(new RecordingController(), SHORT, 0, {
+      ...options,
+      earlyStop: (ep) => (seen.push(ep.scoredStepCount), ep.scoredTime >= 0.25 ? 'sternum went far enough' : null),
+    });
+    expect([r.end, r.reason, r.steps]).toEqual(['early-stop', 'sternum went far enough', 15]);
+    expect(seen).toEqual(Array.from({ length: 15 }, (_, i) => i + 1));
+    expect(r.fitness).toBeGreaterThan(0); // the task's fitness so far, not the worst
+  });
+
   it('gives a NaN or exploding body the worst fitness and a named reason, without throwing', () => {
     const later = (s: FakeSpider, k: number) => {
       s.position = { x: 0, y: 1, z: 0.1 * k }; // a good walker ...
