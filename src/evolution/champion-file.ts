@@ -16,6 +16,8 @@ export function championFileText(champion: Champion, settings: RunSettings, prov
       genome: champion.genome,
       substrate: settings.substrate,
       controller: settings.controller,
+      // Only when set, so that a thesis-sensor run's files stay as they were.
+      ...(Object.keys(settings.sensors).length > 0 ? { sensors: settings.sensors } : {}),
       task: settings.task as unknown as Record<string, unknown>,
       neat: settings.neat as unknown as Record<string, unknown>,
       seed: settings.seed,

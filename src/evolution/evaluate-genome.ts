@@ -53,6 +53,7 @@ export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): Ge
     const seed = evaluationSeed(settings.seed, job.generation, job.id, trial);
     const r = runEpisode(controller, settings.task, seed, {
       spider: settings.spider,
+      sensors: settings.sensors,
       perturbation: settings.evaluation.perturbation,
     });
     trials.push({ seed, fitness: r.fitness, end: r.end, reason: r.reason, summary: r.summary });

@@ -7,6 +7,7 @@ import { controllerFromGenome } from '../core/hyperneat/network-controller';
 import type { NetworkControllerSettings } from '../core/hyperneat/network-controller';
 import type { Substrate } from '../core/hyperneat/substrate';
 import type { GenomeData } from '../core/neat/genome-types';
+import type { StoredSensorSettings } from '../core/genome-io/genome-file';
 import { runEpisode, type EpisodeOptions, type EpisodeResult } from '../sim/episode';
 import { taskSettings, type TaskName } from '../sim/tasks/registry';
 
@@ -14,6 +15,8 @@ export interface ReplayInput {
   genome: GenomeData;
   substrate: Substrate;
   controller: NetworkControllerSettings;
+  /** The sensor settings it was evolved with (a genome file's `sensors`; absent: the defaults). */
+  sensors?: StoredSensorSettings;
   /** The task settings the genome was evolved on (a genome file's `task`), or a task name. */
   task: Record<string, unknown> | TaskName;
   seed?: number;
@@ -22,5 +25,5 @@ export interface ReplayInput {
 export function replayGenome(input: ReplayInput, seconds: number, options: EpisodeOptions = {}): EpisodeResult {
   const settings = taskSettings(typeof input.task === 'string' ? { task: input.task } : input.task);
   const controller = controllerFromGenome(input.genome, input.substrate, input.controller);
-  return runEpisode(controller, { ...settings, seconds }, input.seed ?? 0, { ...options, seconds, ignoreTaskStop: true });
+  return runEpisode(controller, { ...settings, seconds }, input.seed ?? 0, { sensors: input.sensors, ...options, seconds, ignoreTaskStop: true });
 }

@@ -7,6 +7,8 @@ import { z } from 'zod';
 import { Activation } from '../core/cppn/activation';
 import { parseNetworkControllerSettings, type NetworkControllerSettings } from '../core/hyperneat/network-controller';
 import { THESIS_STANDER_SUBSTRATE, THESIS_SUBSTRATE, substrateProblems, type Substrate } from '../core/hyperneat/substrate';
+import { sensorSettingsSchema } from '../core/genome-io/genome-file-schema';
+import type { StoredSensorSettings } from '../core/genome-io/genome-file';
 import { THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS } from '../core/neat/presets';
 import { validateNeatSettings, type NeatSettings } from '../core/neat/settings';
 import type { GenomeInit } from '../core/neat/genome';
@@ -34,11 +36,13 @@ export interface RunSettings {
   substrate: Substrate;
   controller: NetworkControllerSettings;
   evaluation: EvaluationSettings;
+  /** Sensor settings for every episode (src/sim/sensors.ts; empty = the thesis's, clock 2 rad/s). */
+  sensors: StoredSensorSettings;
   /** Physics options for every episode (defaults when empty). */
   spider: SpiderOptions;
 }
 
-const KNOWN_KEYS = ['version', 'seed', 'task', 'neat', 'substrate', 'controller', 'evaluation', 'spider'] as const;
+const KNOWN_KEYS = ['version', 'seed', 'task', 'neat', 'substrate', 'controller', 'evaluation', 'sensors', 'spider'] as const;
 
 /** Validates run settings; throws one error that lists every problem by path. */
 export function parseRunSettings(input: unknown): RunSettings {
@@ -62,10 +66,12 @@ export function parseRunSettings(input: unknown): RunSettings {
   }
   const evaluation = evaluationSchema.safeParse(raw.evaluation ?? {});
   if (!evaluation.success) problems.push(...evaluation.error.issues.map((i) => `evaluation.${i.path.join('.')}: ${i.message}`));
+  const sensors = sensorSettingsSchema.safeParse(raw.sensors ?? {});
+  if (!sensors.success) problems.push(...sensors.error.issues.map((i) => `sensors${i.path.length ? `.${i.path.join('.')}` : ''}: ${i.message}`));
   const spider = spiderOptionsSchema.safeParse(raw.spider ?? {});
   if (!spider.success) problems.push(...spider.error.issues.map((i) => `spider.${i.path.join('.')}: ${i.message}`));
 
-  if (problems.length > 0 || !task.ok || !neat.ok || !controller || !evaluation.success || !spider.success) {
+  if (problems.length > 0 || !task.ok || !neat.ok || !controller || !evaluation.success || !sensors.success || !spider.success) {
     throw new Error(`invalid run settings:\n  ${problems.join('\n  ')}`);
   }
   return {
@@ -76,6 +82,7 @@ export function parseRunSettings(input: unknown): RunSettings {
     substrate: raw.substrate as Substrate,
     controller,
     evaluation: evaluation.data,
+    sensors: sensors.data as StoredSensorSettings,
     spider: (raw.spider ?? {}) as SpiderOptions,
   };
 }
@@ -93,6 +100,7 @@ export interface RunSettingsOverrides {
   neat?: Partial<NeatSettings>;
   controller?: Partial<NetworkControllerSettings>;
   evaluation?: Partial<EvaluationSettings>;
+  sensors?: StoredSensorSettings;
   spider?: SpiderOptions;
 }
 
@@ -109,6 +117,7 @@ export function defaultRunSettings(task: TaskName, o: RunSettingsOverrides = {})
     substrate: stand ? THESIS_STANDER_SUBSTRATE : THESIS_SUBSTRATE,
     controller: { activationsPerStep: stand ? 4 : 8, recurrentState: 'flush', ...o.controller },
     evaluation: { ...o.evaluation },
+    sensors: { ...o.sensors },
     spider: { ...o.spider },
   });
 }

@@ -56,6 +56,7 @@ export async function run(argv: string[]): Promise<number> {
         genome: loaded.genome,
         substrate: loaded.substrate,
         controller: loaded.controller,
+        ...(loaded.file.sensors !== undefined ? { sensors: loaded.file.sensors } : {}),
         task: (task as TaskName | undefined) ?? loaded.file.task ?? 'walk',
         seed: intArg('seed', values.seed, loaded.file.seed ?? 0, 0),
       };

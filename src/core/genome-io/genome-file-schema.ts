@@ -79,6 +79,19 @@ export const provenanceSchema = z
   })
   .strict();
 
+/**
+ * The sensor settings a genome was evolved with (src/sim/sensors.ts owns their meaning; absent
+ * fields take its defaults, so a file without `sensors` means the thesis's sensors).
+ */
+export const sensorSettingsSchema = z
+  .object({
+    attitude: z.enum(['normalised', 'thesis-raw']).optional(),
+    clock: z.enum(['sin-cos', 'constant']).optional(),
+    /** ω of the sin/cos clock, rad/s. */
+    clockRate: z.number().positive().max(1000).optional(),
+  })
+  .strict();
+
 export const genomeFileSchema = z
   .object({
     format: z.literal(GENOME_FILE_FORMAT),
@@ -86,6 +99,7 @@ export const genomeFileSchema = z
     genome: genomeSchema,
     substrate: substrateSchema,
     controller: networkControllerSettingsSchema,
+    sensors: sensorSettingsSchema.optional(),
     task: z.record(z.string(), z.unknown()).optional(),
     neat: z.record(z.string(), z.unknown()).optional(),
     seed: z.number().int().nonnegative().optional(),

@@ -27,12 +27,21 @@ export interface Provenance {
   command?: string;
 }
 
+/** Sensor settings as stored (see genome-file-schema.ts); absent fields mean the defaults. */
+export interface StoredSensorSettings {
+  attitude?: 'normalised' | 'thesis-raw';
+  clock?: 'sin-cos' | 'constant';
+  clockRate?: number;
+}
+
 export interface GenomeFile {
   format: typeof GENOME_FILE_FORMAT;
   version: typeof GENOME_FILE_VERSION;
   genome: GenomeData;
   substrate: Substrate;
   controller: NetworkControllerSettings;
+  /** Optional: files from before it existed, and the thesis's sensors, leave it out. */
+  sensors?: StoredSensorSettings;
   task?: Record<string, unknown>;
   neat?: Record<string, unknown>;
   seed?: number;
@@ -77,6 +86,14 @@ function canonical(f: GenomeFile): Record<string, unknown> {
     },
     controller: { activationsPerStep: f.controller.activationsPerStep, recurrentState: f.controller.recurrentState },
   };
+  if (f.sensors !== undefined) {
+    const n = f.sensors;
+    out.sensors = {
+      ...(n.attitude !== undefined ? { attitude: n.attitude } : {}),
+      ...(n.clock !== undefined ? { clock: n.clock } : {}),
+      ...(n.clockRate !== undefined ? { clockRate: n.clockRate } : {}),
+    };
+  }
   if (f.task !== undefined) out.task = f.task;
   if (f.neat !== undefined) out.neat = f.neat;
   if (f.seed !== undefined) out.seed = f.seed;

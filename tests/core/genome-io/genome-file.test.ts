@@ -44,6 +44,31 @@ describe('genome file', () => {
     expect(formatGenomeFile(loaded)).toBe(text);
   });
 
+  it('stores optional sensor settings canonically: save → load → save is byte-identical', () => {
+    const text = formatGenomeFile(walkerFile({ sensors: { clockRate: 2 * Math.PI, clock: 'sin-cos' } }));
+    const loaded = parseGenomeFile(text);
+    expect(loaded.sensors).toEqual({ clock: 'sin-cos', clockRate: 2 * Math.PI });
+    expect(formatGenomeFile(loaded)).toBe(text);
+    // Canonical key order whatever order the caller wrote; the field sits after the controller.
+    expect(text.indexOf('"clock"')).toBeLessThan(text.indexOf('"clockRate"'));
+    expect(text.indexOf('"controller"')).toBeLessThan(text.indexOf('"sensors"'));
+    expect(text.indexOf('"sensors"')).toBeLessThan(text.indexOf('"task"'));
+    // Absent stays absent (older files and the thesis's sensors).
+    expect('sensors' in parseGenomeFile(formatGenomeFile(walkerFile()))).toBe(false);
+  });
+
+  it('rejects bad sensor settings by path', () => {
+    const json = JSON.parse(formatGenomeFile(walkerFile({ sensors: { clockRate: 6 } })));
+    json.sensors.clockRate = -1;
+    json.sensors.clock = 'fast';
+    json.sensors.colour = 1;
+    const problems = problemsOf(JSON.stringify(json));
+    expect(problems).toHaveLength(3);
+    expect(problems.some((p) => p.startsWith('sensors.clockRate: '))).toBe(true);
+    expect(problems.some((p) => p.startsWith('sensors.clock: '))).toBe(true);
+    expect(problems).toContain('sensors: Unrecognized key: "colour"');
+  });
+
   it('keeps full double precision of evolved values (random genomes, optional fields absent)', () => {
     const rng = new Rng(41);
     for (let i = 0; i < 20; i++) {
