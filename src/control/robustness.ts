@@ -1,0 +1,177 @@
+/**
+ * The thesis's second switching experiment, which it abandoned: walk and stand alternate at random
+ * intervals (uniform in [minIntervalSeconds, maxIntervalSeconds], from an Rng seeded per seed) for
+ * `minutes` simulated minutes, over several seeds. Per seed: falls, leg interlocks, and each walk
+ * phase's mean walking speed relative to the walker alone (the same walker, same seed and start,
+ * never switched), and whether it regains `regainFraction` of that speed by the end of the phase.
+ */
+import { Rng, mixSeed } from '../core/rng/rng';
+import { resolveSpiderOptions } from '../sim/physics/options';
+import { summarizeRun, type RunSummary } from './run-summary';
+import { robustnessSettings, type RobustnessSettings, type RobustnessSettingsInput } from './settings';
+import { meanWalkingSpeed, progressSpeed } from './speed';
+import { SwitchingRun, type ControllerPair, type Role, type SchedulePhase, type SwitchingRunOptions } from './switching-run';
+
+/** Seeds of the schedules are mixed with this, so they differ from other uses of the same seed. */
+const SCHEDULE_STREAM = 0x5717c4;
+
+export interface WalkPhaseResult {
+  readonly time: number;
+  readonly seconds: number;
+  /** Mean walking speed of the phase over the solo walker's speed. */
+  readonly relativeSpeed: number;
+  /** Speed of the phase's last window over the solo speed; null if the phase is too short to judge. */
+  readonly endRelativeSpeed: number | null;
+}
+
+export interface SeedResult {
+  readonly seed: number;
+  readonly soloSpeed: number;
+  readonly run: RunSummary;
+  /** Walk phases that follow a switch (a run that starts walking does not count its first phase). */
+  readonly walkPhases: readonly WalkPhaseResult[];
+  readonly meanRelativeSpeed: number | null;
+  readonly minRelativeSpeed: number | null;
+  readonly regainJudged: number;
+  readonly regainPassed: number;
+}
+
+export interface RobustnessResult {
+  readonly experiment: 'robustness';
+  readonly stand: string;
+  readonly walk: string;
+  readonly settings: RobustnessSettings;
+  readonly dt: number;
+  readonly totals: {
+    readonly seeds: number;
+    readonly switches: number;
+    readonly falls: number;
+    readonly seedsWithFalls: number;
+    readonly interlocks: number;
+    readonly seedsWithInterlocks: number;
+    readonly walkPhases: number;
+    readonly meanRelativeSpeed: number | null;
+    readonly minRelativeSpeed: number | null;
+    readonly regainJudged: number;
+    readonly regainPassed: number;
+    /** Regained ≥ regainFraction after every judged switch to walking, on every seed. */
+    readonly regainedAfterEverySwitch: boolean;
+    /** Runs that ended early (the body went unhealthy or a controller threw). */
+    readonly failedRuns: number;
+  };
+  readonly perSeed: readonly SeedResult[];
+}
+
+/** The random schedule of one seed: alternating roles, each phase a uniform random length. */
+export function robustnessSchedule(s: RobustnessSettings, seed: number, dt: number): SchedulePhase[] {
+  const rng = new Rng(mixSeed(seed, SCHEDULE_STREAM));
+  const total = Math.round((s.minutes * 60) / dt);
+  const out: SchedulePhase[] = [];
+  let role: Role = s.startWith;
+  for (let used = 0; used < total; ) {
+    const steps = Math.min(total - used, Math.max(1, Math.round(rng.uniform(s.minIntervalSeconds, s.maxIntervalSeconds) / dt)));
+    out.push({ role, steps });
+    used += steps;
+    role = role === 'walk' ? 'stand' : 'walk';
+  }
+  return out;
+}
+
+function runOptions(s: RobustnessSettings, seed: number, dt: number): SwitchingRunOptions {
+  return {
+    seed,
+    perturbation: s.perturbation,
+    interlockSteps: Math.round(s.interlockSeconds / dt),
+    switcher: { incoming: s.switching.incoming, blendSteps: Math.round(s.switching.blendSeconds / dt) },
+  };
+}
+
+/** The walker alone from the same start: its mean walking speed over soloSeconds. */
+export function soloWalkingSpeed(pair: ControllerPair, s: RobustnessSettings, seed: number): number {
+  const dt = resolveSpiderOptions({}).controlDt;
+  const steps = Math.round(s.soloSeconds / dt);
+  const run = new SwitchingRun(pair, [{ role: 'walk', steps }], runOptions(s, seed, dt)).run();
+  return meanWalkingSpeed(run.position, 0, run.stepCount, Math.max(1, Math.round(s.speedWindowSeconds / dt)), dt);
+}
+
+/** The run of one seed, not yet stepped (the app can step it live). */
+export function robustnessRun(pair: ControllerPair, s: RobustnessSettings, seed: number): SwitchingRun {
+  const dt = resolveSpiderOptions({}).controlDt;
+  return new SwitchingRun(pair, robustnessSchedule(s, seed, dt), runOptions(s, seed, dt));
+}
+
+export function analyseRobustnessSeed(run: SwitchingRun, s: RobustnessSettings, seed: number, soloSpeed: number): SeedResult {
+  const dt = run.dt;
+  const window = Math.max(1, Math.round(s.speedWindowSeconds / dt));
+  const judgeFrom = Math.max(window, Math.round(s.regainMinPhaseSeconds / dt));
+  const walkPhases: WalkPhaseResult[] = [];
+  const phases = run.phases();
+  for (let i = 1; i < phases.length; i++) {
+    const p = phases[i]!;
+    if (p.role !== 'walk') continue;
+    const len = p.end - p.start;
+    const speed = meanWalkingSpeed(run.position, p.start, p.end, window, dt);
+    walkPhases.push({
+      time: p.start * dt,
+      seconds: len * dt,
+      relativeSpeed: speed / soloSpeed,
+      endRelativeSpeed: len >= judgeFrom ? progressSpeed(run.position, p.end - window, p.end, dt) / soloSpeed : null,
+    });
+  }
+  const rel = walkPhases.map((w) => w.relativeSpeed);
+  const judged = walkPhases.filter((w) => w.endRelativeSpeed !== null);
+  return {
+    seed,
+    soloSpeed,
+    run: summarizeRun(run, s.fallMergeSeconds),
+    walkPhases,
+    meanRelativeSpeed: rel.length ? rel.reduce((a, b) => a + b, 0) / rel.length : null,
+    minRelativeSpeed: rel.length ? Math.min(...rel) : null,
+    regainJudged: judged.length,
+    regainPassed: judged.filter((w) => w.endRelativeSpeed! >= s.regainFraction).length,
+  };
+}
+
+export interface RobustnessProgress {
+  /** Called after each seed (the CLI prints progress). */
+  onSeed?(result: SeedResult, index: number, total: number): void;
+}
+
+/** Runs the whole experiment: a pure function of (controllers, settings). */
+export function runRobustness(pair: ControllerPair, raw: RobustnessSettingsInput = {}, progress: RobustnessProgress = {}): RobustnessResult {
+  const s = robustnessSettings(raw);
+  const dt = resolveSpiderOptions({}).controlDt;
+  // Without a perturbation every seed starts alike, so the walker alone runs once.
+  let sharedSolo: number | null = null;
+  const perSeed: SeedResult[] = [];
+  for (let k = 0; k < s.seeds; k++) {
+    const seed = s.firstSeed + k;
+    const solo = s.perturbation ? soloWalkingSpeed(pair, s, seed) : (sharedSolo ??= soloWalkingSpeed(pair, s, seed));
+    const result = analyseRobustnessSeed(robustnessRun(pair, s, seed).run(), s, seed, solo);
+    perSeed.push(result);
+    progress.onSeed?.(result, k, s.seeds);
+  }
+  return { experiment: 'robustness', stand: pair.stand.label, walk: pair.walk.label, settings: s, dt, totals: totalsOf(perSeed), perSeed };
+}
+
+export function totalsOf(perSeed: readonly SeedResult[]): RobustnessResult['totals'] {
+  const sum = (f: (r: SeedResult) => number) => perSeed.reduce((a, r) => a + f(r), 0);
+  const rel = perSeed.flatMap((r) => r.walkPhases.map((w) => w.relativeSpeed));
+  const judged = sum((r) => r.regainJudged);
+  const passed = sum((r) => r.regainPassed);
+  return {
+    seeds: perSeed.length,
+    switches: sum((r) => r.run.switchCount),
+    falls: sum((r) => r.run.falls),
+    seedsWithFalls: perSeed.filter((r) => r.run.falls > 0).length,
+    interlocks: sum((r) => r.run.interlocks),
+    seedsWithInterlocks: perSeed.filter((r) => r.run.interlocks > 0).length,
+    walkPhases: rel.length,
+    meanRelativeSpeed: rel.length ? rel.reduce((a, b) => a + b, 0) / rel.length : null,
+    minRelativeSpeed: rel.length ? Math.min(...rel) : null,
+    regainJudged: judged,
+    regainPassed: passed,
+    regainedAfterEverySwitch: judged > 0 && passed === judged && perSeed.every((r) => r.run.end === 'completed'),
+    failedRuns: perSeed.filter((r) => r.run.end !== 'completed').length,
+  };
+}

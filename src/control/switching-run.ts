@@ -1,0 +1,176 @@
+/**
+ * One switching episode: a fresh spider, a stander and a walker behind a ControllerSwitcher, and a
+ * schedule of phases (who drives, for how many control steps). Stepped like an Episode (the app can
+ * run one live); records every scored step's sternum velocity, position and vital contact, and
+ * feeds the leg-leg contacts to an interlock detector. A pure function of (controllers, schedule,
+ * options): no clock, no Math.random.
+ */
+import type { Controller } from '../core/controller';
+import { LEG_COUNT } from '../core/layout/body-grid';
+import type { JointRanges } from '../sim/actuators';
+import { Episode, type EpisodeEnd, type EpisodeOptions } from '../sim/episode';
+import { resolveSpiderOptions } from '../sim/physics/options';
+import type { SensorSettings } from '../sim/sensors';
+import type { Vec3Out } from '../sim/spider-api';
+import { InterlockDetector } from './interlock';
+import { SensorAdapter } from './sensor-adapter';
+import { ControllerSwitcher, type SwitcherSettings } from './switcher';
+
+export type Role = 'stand' | 'walk';
+export const ROLES: readonly Role[] = ['stand', 'walk'];
+
+/** How to build a controller for one episode's spider (each run gets fresh controllers). */
+export interface ControllerSpec {
+  /** What it is, for reports: 'rest-pose', 'sine-gait', a file name. */
+  readonly label: string;
+  create(joints: JointRanges): Controller;
+  /** The sensor settings it was evolved with; absent: the episode's defaults. */
+  readonly sensors?: SensorSettings;
+}
+
+export type ControllerPair = Readonly<Record<Role, ControllerSpec>>;
+
+export interface SchedulePhase {
+  readonly role: Role;
+  readonly steps: number;
+}
+
+export interface SwitchingRunOptions {
+  readonly switcher?: Partial<SwitcherSettings>;
+  /** Physics options and a seeded start-pose perturbation, as for any episode. */
+  readonly spider?: EpisodeOptions['spider'];
+  readonly perturbation?: EpisodeOptions['perturbation'];
+  readonly seed?: number;
+  /** Contact steps past which a leg-leg contact is an interlock (default 0.5 s). */
+  readonly interlockSteps?: number;
+}
+
+/** A phase as run: who drove steps [start, end). */
+export interface RunPhase {
+  readonly role: Role;
+  readonly start: number;
+  readonly end: number;
+}
+
+const IDLE: Controller = { reset() {}, act(_i, _t, out) { out.fill(0); } };
+
+export class SwitchingRun {
+  readonly episode: Episode;
+  readonly switcher: ControllerSwitcher<Role>;
+  readonly schedule: readonly SchedulePhase[];
+  readonly dt: number;
+  /** Scored steps the schedule asks for. */
+  readonly totalSteps: number;
+  /** Per scored step i (3 values each): the sternum's velocity after step i. */
+  readonly velocity: Float64Array;
+  /** Position sample k (3 values each) = the sternum's position after k scored steps; sample 0 the start. */
+  readonly position: Float64Array;
+  /** Per scored step: 1 when a vital part touched the ground. */
+  readonly vital: Uint8Array;
+  readonly interlocks: InterlockDetector;
+  private readonly boundaries: Int32Array;
+  private phaseIdx = 0;
+  private steps = 0;
+  private readonly legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
+  private readonly v: Vec3Out = { x: 0, y: 0, z: 0 };
+
+  constructor(controllers: ControllerPair, schedule: readonly SchedulePhase[], options: SwitchingRunOptions = {}) {
+    if (schedule.length === 0) throw new Error('a switching run needs at least one phase');
+    for (const [i, p] of schedule.entries()) {
+      if (!(Number.isInteger(p.steps) && p.steps >= 1)) throw new Error(`schedule[${i}].steps: must be an integer ≥ 1, got ${p.steps}`);
+    }
+    this.schedule = schedule;
+    this.dt = resolveSpiderOptions(options.spider ?? {}).controlDt;
+    this.boundaries = new Int32Array(schedule.length + 1);
+    schedule.forEach((p, i) => (this.boundaries[i + 1] = this.boundaries[i]! + p.steps));
+    this.totalSteps = this.boundaries[schedule.length]!;
+    this.episode = new Episode(IDLE, { task: 'walk' }, options.seed ?? 0, {
+      spider: options.spider,
+      perturbation: options.perturbation ?? null,
+      seconds: this.totalSteps * this.dt,
+      ignoreTaskStop: true,
+    });
+    const ep = this.episode;
+    const make = (spec: ControllerSpec): Controller => {
+      const c = spec.create(ep.spider);
+      return spec.sensors ? new SensorAdapter(c, spec.sensors, ep) : c;
+    };
+    this.switcher = new ControllerSwitcher<Role>({ stand: make(controllers.stand), walk: make(controllers.walk) }, schedule[0]!.role, options.switcher);
+    ep.setController(this.switcher, true);
+    this.velocity = new Float64Array(3 * this.totalSteps);
+    this.position = new Float64Array(3 * (this.totalSteps + 1));
+    this.vital = new Uint8Array(this.totalSteps);
+    this.interlocks = new InterlockDetector(options.interlockSteps ?? Math.round(0.5 / this.dt));
+  }
+
+  /** Scored steps recorded so far. */
+  get stepCount(): number {
+    return this.steps;
+  }
+  get done(): boolean {
+    return this.episode.done;
+  }
+  /** How the episode ended (null while it runs): 'completed' unless the body or a controller failed. */
+  get end(): EpisodeEnd | null {
+    return this.episode.done ? this.episode.result().end : null;
+  }
+  get reason(): string | null {
+    return this.episode.done ? this.episode.result().reason : null;
+  }
+
+  /** Advances one control step (preparation steps included); false once the run is over. */
+  step(): boolean {
+    const ep = this.episode;
+    if (ep.done) return false;
+    if (ep.phase !== 'scored') {
+      ep.step();
+      if ((ep.phase as string) === 'scored') this.recordPosition(0);
+      return !ep.done;
+    }
+    const k = this.steps;
+    while (k >= this.boundaries[this.phaseIdx + 1]!) this.phaseIdx++;
+    this.switcher.switchTo(this.schedule[this.phaseIdx]!.role);
+    ep.step();
+    if (ep.scoredStepCount === k) return false; // the body or a controller failed before the step counted
+    const s = ep.spider;
+    s.sternumVelocity(this.v);
+    this.velocity[3 * k] = this.v.x;
+    this.velocity[3 * k + 1] = this.v.y;
+    this.velocity[3 * k + 2] = this.v.z;
+    this.vital[k] = s.vitalContact() ? 1 : 0;
+    s.readLegLegContacts(this.legLeg);
+    this.interlocks.step(this.legLeg);
+    this.steps = k + 1;
+    this.recordPosition(k + 1);
+    return !ep.done;
+  }
+
+  /** Runs to the end of the schedule (or until the body fails). */
+  run(): this {
+    while (this.step());
+    return this;
+  }
+
+  /** The phases as run (the last one cut short if the run ended early). */
+  phases(): RunPhase[] {
+    const out: RunPhase[] = [];
+    for (let i = 0; i < this.schedule.length; i++) {
+      const start = this.boundaries[i]!;
+      if (start >= this.steps) break;
+      out.push({ role: this.schedule[i]!.role, start, end: Math.min(this.boundaries[i + 1]!, this.steps) });
+    }
+    return out;
+  }
+
+  private recordPosition(sample: number): void {
+    this.episode.spider.sternumPosition(this.v);
+    this.position[3 * sample] = this.v.x;
+    this.position[3 * sample + 1] = this.v.y;
+    this.position[3 * sample + 2] = this.v.z;
+  }
+}
+
+/** A schedule from phase lengths in seconds (each at least one step). */
+export function scheduleFromSeconds(phases: readonly { role: Role; seconds: number }[], dt: number): SchedulePhase[] {
+  return phases.map((p) => ({ role: p.role, steps: Math.max(1, Math.round(p.seconds / dt)) }));
+}
