@@ -14,83 +14,20 @@ import { LEG_COUNT, SLOT_COUNT } from '../core/layout/body-grid';
 import type { Controller } from '../core/controller';
 import { Rng } from '../core/rng/rng';
 import { outputsToTargets } from './actuators';
-import { SummaryTracker, type EpisodeSummary } from './episode/summary';
-import { TraceRecorder, type EpisodeTrace, type TraceRow } from './episode/trace';
+import { SummaryTracker } from './episode/summary';
+import { TraceRecorder, type TraceRow } from './episode/trace';
 import { createSpider, type SpiderOptions } from './physics/spider';
 import { DEFAULT_SENSOR_SETTINGS, sternumFrameFromSpawn, writeSensorVector, type SensorSettings, type SternumFrame } from './sensors';
-import { ACTUATED_JOINT_COUNT, type QuatOut, type SpiderSim, type Vec3Out } from './spider-api';
+import { ACTUATED_JOINT_COUNT, type QuatOut, type Vec3Out } from './spider-api';
 import { createTask, taskSettings, type TaskSettings, type TaskSettingsInput } from './tasks/registry';
 import type { Task, TaskStepInfo } from './tasks/task';
 
+import { isVitalBodyName, type EpisodeEnd, type EpisodeOptions, type EpisodePhase, type EpisodeResult, type EpisodeSpider } from './episode/types';
+
 export type { EpisodeSummary } from './episode/summary';
 export type { EpisodeTrace } from './episode/trace';
-
-/** What the episode needs from the physics beyond SpiderSim (the cannon-es spider has both). */
-export interface EpisodeSpider extends SpiderSim {
-  /** Preparation mode: every joint servoed to its rest angle with the thesis's gentler motor. */
-  setPreparation(on: boolean): void;
-  /**
-   * 1/0 per body (bodyNames order): touched the ground during the last control step. Optional:
-   * without it, a step with vital contact counts as one vital part on the ground.
-   */
-  readGroundContacts?(out: Uint8Array): void;
-}
-
-export interface EpisodeOptions<S extends EpisodeSpider = EpisodeSpider> {
-  /** Physics options (mass variant, solver iterations, ...). */
-  spider?: SpiderOptions;
-  sensors?: Partial<SensorSettings>;
-  /** Keep a per-step trace of the scored phase; `bodies` adds every body's pose. */
-  trace?: boolean | { bodies: boolean };
-  /**
-   * Varied start poses: after the preparation, `seconds` more unscored seconds with every actuated
-   * joint driven (by the normal motors) to its rest angle plus a uniform offset in ±jointAngle
-   * radians (clamped to its range), drawn from the episode's seed.
-   */
-  perturbation?: { jointAngle: number; seconds: number } | null;
-  /** Scored seconds, overriding the task's (Infinity for a live session). */
-  seconds?: number;
-  /** Keep going when the task says stop (a live session); the end reason stays 'completed'. */
-  ignoreTaskStop?: boolean;
-  /**
-   * Early-termination hook, called after every scored step: a string ends the episode now
-   * ('early-stop', that string as the reason) with the task's fitness so far. For settings that
-   * must travel to workers, prefer a task's own options (walk's `hopeless` checks).
-   */
-  earlyStop?: (episode: Episode<S>) => string | null;
-  /** Builds the spider (default: the cannon-es spider, createSpider). */
-  spiderFactory?: (options: SpiderOptions) => S;
-}
-
-/**
- * Why an episode ended: it ran its length, the task stopped it (`reason` says why), the earlyStop
- * hook did, the body went NaN or exploded, the controller threw, or the caller stopped it.
- */
-export type EpisodeEnd = 'completed' | 'task' | 'early-stop' | 'unhealthy' | 'controller-error' | 'stopped';
-
-export interface EpisodeResult {
-  readonly task: TaskSettings['task'];
-  readonly settings: TaskSettings;
-  readonly seed: number;
-  readonly fitness: number;
-  readonly end: EpisodeEnd;
-  readonly reason: string | null;
-  /** Scored control steps taken. */
-  readonly steps: number;
-  /** Joint outputs that were NaN (treated as 0), summed over the episode. */
-  readonly nanOutputs: number;
-  /** The task's fitness components. */
-  readonly components: Record<string, number>;
-  readonly summary: EpisodeSummary;
-  readonly trace: EpisodeTrace | null;
-}
-
-export type EpisodePhase = 'preparation' | 'perturbation' | 'scored' | 'done';
-
-/** Vital parts (the thesis): abdomen, sternum, head, hip, neck, every trochanter, femur, patella. */
-export function isVitalBodyName(name: string): boolean {
-  return /^(Abdomin|Sternum|Eye|Hip|Neck)$|^(Trochanter|Femur|Patella)[LR][1-4]$/.test(name);
-}
+export type { EpisodeEnd, EpisodeOptions, EpisodePhase, EpisodeResult, EpisodeSpider } from './episode/types';
+export { isVitalBodyName } from './episode/types';
 
 function errorMessage(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
@@ -122,7 +59,8 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   private readonly scoredSteps: number;
   private readonly sensorSettings: SensorSettings;
   private readonly ignoreTaskStop: boolean;
-  private readonly earlyStop: ((episode: Episode<S>) => string | null) | null;
+  /** Bound to this episode, so that Episode<S> stays covariant in S (assignable to Episode). */
+  private readonly earlyStop: (() => string | null) | null;
   private readonly perturbTargets: Float64Array | null;
   private readonly vitalBody: Uint8Array;
   private readonly ground: Uint8Array;
@@ -155,7 +93,8 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     this.dt = this.spider.controlDt;
     this.sensorSettings = { ...DEFAULT_SENSOR_SETTINGS, ...options.sensors };
     this.ignoreTaskStop = options.ignoreTaskStop ?? false;
-    this.earlyStop = options.earlyStop ?? null;
+    const hook = options.earlyStop;
+    this.earlyStop = hook ? () => hook(this) : null;
     this.frame = sternumFrameFromSpawn(this.spider.sternumQuaternion(this.q));
 
     const seconds = options.seconds ?? this.settings.seconds;
@@ -327,7 +266,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
       this.finish('task', this.task.stopReason ?? 'stopped by the task');
       return false;
     }
-    const early = this.earlyStop ? this.earlyStop(this) : null;
+    const early = this.earlyStop ? this.earlyStop() : null;
     if (early !== null) this.finish('early-stop', early);
     else if (this.scored >= this.scoredSteps) this.finish('completed', null);
     return !this.done;
