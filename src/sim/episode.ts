@@ -95,7 +95,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     this.ignoreTaskStop = options.ignoreTaskStop ?? false;
     const hook = options.earlyStop;
     this.earlyStop = hook ? () => hook(this) : null;
-    this.frame = sternumFrameFromSpawn(this.spider.sternumQuaternion(this.q));
+    this.frame = options.sternumFrame ?? sternumFrameFromSpawn(this.spider.sternumQuaternion(this.q));
 
     const seconds = options.seconds ?? this.settings.seconds;
     if (!(seconds > 0)) throw new Error(`episode seconds must be positive, got ${seconds}`);

@@ -159,6 +159,17 @@ describe('episode phases and the control loop', () => {
     expect(fake.targetLog[3]![j]).toBeCloseTo((fake.lowerLimits[j]! + fake.upperLimits[j]!) / 2, 14);
   });
 
+  it('takes the sternum frame from the fresh spider, or from the options for a handed-over one', () => {
+    const { fake, options } = withFake();
+    fake.quaternion = { x: 0, y: Math.SQRT1_2, z: 0, w: Math.SQRT1_2 }; // a rig whose sternum spawns turned
+    const ep = new Episode(new RecordingController(), SHORT, 0, options);
+    expect(ep.frame.forward.map((v) => Math.round(v * 1e9) / 1e9)).toEqual([-1, 0, 0]);
+    ep.run();
+    expect(ep.inputs[MISC_SLOTS.yaw]).toBeCloseTo(0, 12); // facing where it spawned reads yaw 0
+    const handed = new Episode(new RecordingController(), SHORT, 0, { ...withFake().options, sternumFrame: ep.frame });
+    expect(handed.frame).toBe(ep.frame);
+  });
+
   it('validates its settings before building anything', () => {
     let built = 0;
     const options = { spiderFactory: () => (built++, new FakeSpider()) };

@@ -1,7 +1,7 @@
 /** The episode runner's public types (src/sim/episode.ts re-exports them). */
 import type { Episode } from '../episode';
 import type { SpiderOptions } from '../physics/spider';
-import type { SensorSettings } from '../sensors';
+import type { SensorSettings, SternumFrame } from '../sensors';
 import type { SpiderSim } from '../spider-api';
 import type { TaskSettings } from '../tasks/registry';
 import type { EpisodeSummary } from './summary';
@@ -40,6 +40,13 @@ export interface EpisodeOptions<S extends EpisodeSpider = EpisodeSpider> {
    * must travel to workers, prefer a task's own options (walk's `hopeless` checks).
    */
   earlyStop?: (episode: Episode<S>) => string | null;
+  /**
+   * The sternum's body axes for the attitude sensors and the upright test. Default: read from the
+   * spider when the episode is built, which is right for a fresh spider (it faces +z, upright);
+   * pass it (e.g. THESIS_STERNUM_FRAME, or another episode's `frame`) when the factory hands over
+   * a spider that has already moved.
+   */
+  sternumFrame?: SternumFrame;
   /** Builds the spider (default: the cannon-es spider, createSpider). */
   spiderFactory?: (options: SpiderOptions) => S;
 }
