@@ -167,7 +167,9 @@ export class SpiderHinge extends PointToPointConstraint {
     parent.quaternion.vmult(this.axisInParent, _axis);
     child.quaternion.vmult(this.axisInChild, _t1);
     // Alignment error e = angle · unit(a × b) takes the child's axis a onto the parent's b.
-    _axis.tangents(this.rot1.t, this.rot2.t);
+    _axis.tangents(this.rot1.t, this.rot2.t); // not unit length in cannon-es: normalise
+    this.rot1.t.normalize();
+    this.rot2.t.normalize();
     _t1.cross(_axis, _e);
     const sin = _e.length();
     const cos = _t1.dot(_axis);

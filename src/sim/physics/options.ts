@@ -37,7 +37,7 @@ export const spiderOptionsSchema = z.strictObject({
   /** Solve the hinges' point, axis and limit rows exactly each iteration (tree LDLᵀ); motors stay row by row. */
   exactJoints: z.boolean().default(true),
   /** After each physics step, move the bodies so the hinges' pivot, axis and limit errors vanish (Newton passes; needs exactJoints). */
-  projectionPasses: z.number().int().min(0).max(8).default(2),
+  projectionPasses: z.number().int().min(0).max(8).default(3),
   /** SPOOK relaxation of the hinge rows (steps to correct a drift; lower is stiffer). */
   jointRelaxation: z.number().positive().max(100).default(4),
   /** Fraction of last step's impulse joint rows (motors, limits) start from; 0 = off. */

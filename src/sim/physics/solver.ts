@@ -144,11 +144,15 @@ export class FlatSolver extends Solver {
     this.ensure(n, nb);
     const { J, MJ, rowF, rowBody, rowContact, lambda, vl } = this;
     const h = dt;
+    const coulomb = this.coulomb;
 
     for (let r = 0; r < n; r++) {
       const c = eqs[r]!;
       const bi = c.bi;
       const bj = c.bj;
+      // cannon's Vec3.tangents() does not normalise (|t| = cos of the slope on a tilted plane), which
+      // would scale the Coulomb bound; unit friction directions make μ mean μ.
+      if (coulomb && c instanceof FrictionEquation) c.t.normalize();
       rowF[r * 7] = (c as unknown as RowEquation).computeB(h); // subclasses take (h) only
       rowF[r * 7 + 1] = 1.0 / c.computeC();
       rowF[r * 7 + 2] = c.eps;
@@ -202,7 +206,6 @@ export class FlatSolver extends Solver {
     const nS = n - nT;
     if (tree) this.prepareTree(bodies, nS);
     const mu = this.friction;
-    const coulomb = this.coulomb;
     const tolSquared = this.tolerance * this.tolerance;
     let iter = 0;
     for (iter = 0; iter !== this.iterations; iter++) {

@@ -29,6 +29,8 @@ export interface SpiderPhysics extends SpiderSim {
   setPreparation(on: boolean): void;
   /** Angle of morphology joint i (held joints included). */
   jointAngle(i: number): number;
+  /** 1 per body (bodyNames order) that touched the ground in the last control step. */
+  readGroundContacts(out: Uint8Array): void;
 }
 
 export interface CreateSpiderArgs extends SpiderOptions {
