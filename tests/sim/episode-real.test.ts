@@ -28,6 +28,9 @@ describe('episodes on the cannon-es spider', () => {
     const a = runEpisode(new SineGaitController(joints), SETTINGS, 5, opts);
     const b = runEpisode(new SineGaitController(joints), SETTINGS, 5, opts);
     sameRun(a, b);
+    const untraced = runEpisode(new SineGaitController(joints), SETTINGS, 5, { perturbation: opts.perturbation });
+    expect(untraced.summary).toEqual(a.summary); // tracing only reads
+    expect(untraced.trace).toBeNull();
     const c = runEpisode(new SineGaitController(joints), SETTINGS, 6, opts);
     expect(bytes(c.trace!.sternumPosition).equals(bytes(a.trace!.sternumPosition))).toBe(false);
   });
