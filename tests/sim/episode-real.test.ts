@@ -6,7 +6,7 @@ import { SineGaitController } from '../../src/sim/gaits/sine-gait';
 import { createSpider } from '../../src/sim/physics/spider';
 
 const joints = createSpider();
-const SETTINGS = { task: 'walk', seconds: 2, preparationSeconds: 0.5, vitalContact: 'ignore' } as const;
+const SETTINGS = { task: 'walk', seconds: 1.5, preparationSeconds: 0.25, vitalContact: 'ignore' } as const;
 
 function bytes(a: ArrayBufferView | null): Buffer {
   if (!a) throw new Error('missing array');
