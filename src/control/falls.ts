@@ -17,7 +17,7 @@ export function findFalls(vital: Uint8Array, from: number, to: number, mergeStep
   for (let i = from; i < to; i++) {
     if (!vital[i]) continue;
     if (start < 0) start = i;
-    else if (i - last - 1 >= mergeSteps) {
+    else if (i - last - 1 > 0 && i - last - 1 >= mergeSteps) {
       falls.push({ start, end: last + 1 });
       start = i;
     }

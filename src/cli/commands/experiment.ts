@@ -15,6 +15,7 @@ import type { RecurrentState } from '../../core/hyperneat/network-controller';
 import { THESIS_STANDER_SUBSTRATE, THESIS_SUBSTRATE } from '../../core/hyperneat/substrate';
 import { parseAnyGenome } from '../../core/genome-io/load-genome';
 import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrate';
+import { DEFAULT_SENSOR_SETTINGS } from '../../sim/sensors';
 import { intArg, numberArg, parseCommandArgs, runCommand, UsageError } from '../args';
 
 const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustness --stand FILE --walk FILE
@@ -54,7 +55,9 @@ function loadSpec(role: Role, values: Values): ControllerSpec {
   if (loaded.kind === 'genome-file') {
     if (substrateFile !== undefined) throw new UsageError(`--${role}-substrate is only for MultiNEAT genome files (a genome file carries its substrate)`);
     const controller = { ...loaded.controller, ...(k ? { activationsPerStep: k } : {}), ...(recurrent ? { recurrentState: recurrent } : {}) };
-    return genomeSpec(basename(file), loaded.genome, loaded.substrate, controller);
+    // A file's sensors (when it records them) fill in the defaults it was evolved with.
+    const sensors = loaded.file.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...loaded.file.sensors } : undefined;
+    return genomeSpec(basename(file), loaded.genome, loaded.substrate, controller, sensors);
   }
   const substrate =
     typeof substrateFile === 'string' ? parseMultineatSubstrate(readText(substrateFile), substrateFile) : role === 'walk' ? THESIS_SUBSTRATE : THESIS_STANDER_SUBSTRATE;

@@ -1,0 +1,58 @@
+// `experiment` as a user runs it: bad arguments stop before any work with a clear message and
+// exit 2; a tiny responsiveness run prints one JSON line with the response times.
+import { spawnSync } from 'node:child_process';
+import { join } from 'node:path';
+import { describe, expect, it, vi } from 'vitest';
+import { run } from '../../src/cli/commands/experiment';
+
+const ROOT = new URL('../..', import.meta.url).pathname;
+const TSX = join(ROOT, 'node_modules/.bin/tsx');
+const MAIN = join(ROOT, 'src/cli/main.ts');
+
+/** The command in-process (no tsx start-up): its exit code and what it wrote. */
+async function inProcess(args: string[]): Promise<{ status: number; stdout: string; stderr: string }> {
+  let stdout = '';
+  let stderr = '';
+  const out = vi.spyOn(process.stdout, 'write').mockImplementation((s) => ((stdout += String(s)), true));
+  const err = vi.spyOn(process.stderr, 'write').mockImplementation((s) => ((stderr += String(s)), true));
+  try {
+    return { status: await run(args), stdout, stderr };
+  } finally {
+    out.mockRestore();
+    err.mockRestore();
+  }
+}
+
+function cli(...args: string[]): { status: number | null; stdout: string; stderr: string } {
+  const r = spawnSync(TSX, [MAIN, 'experiment', ...args], { cwd: ROOT, encoding: 'utf8', timeout: 120_000 });
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+describe('experiment CLI', () => {
+  it.each([
+    [['fly', '--stand', 'rest-pose', '--walk', 'sine-gait'], /expected one experiment: responsiveness or robustness/],
+    [['responsiveness', '--walk', 'sine-gait'], /--stand FILE is required/],
+    [['responsiveness', '--stand', 'rest-pose', '--walk', 'missing.genome'], /cannot read 'missing.genome'/],
+    [['responsiveness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--seeds', '3'], /--seeds is for the robustness experiment/],
+    [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--incoming', 'keep'], /--incoming must be one of reset, carry/],
+    [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--minutes', '0'], /--minutes must be a number from 0.05/],
+    [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--bogus'], /Unknown option '--bogus'/],
+  ])('%j', async (args, message) => {
+    const r = await inProcess(args);
+    expect(r.status).toBe(2);
+    expect(r.stderr).toMatch(message);
+    expect(r.stdout).toBe('');
+  });
+
+  it('prints one JSON line with response times, falls, interlocks and the wall time', () => {
+    const r = cli('responsiveness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--cycles', '1', '--phase-seconds', '1.5', '--json');
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    const lines = r.stdout.trim().split('\n');
+    expect(lines).toHaveLength(1);
+    const out = JSON.parse(lines[0]!);
+    expect(out).toMatchObject({ experiment: 'responsiveness', stand: 'rest-pose', walk: 'sine-gait', run: { falls: 0, interlocks: 0, switchCount: 2 } });
+    expect(out.thresholds).toHaveLength(4);
+    expect(out.wallSeconds).toBeGreaterThan(0);
+  });
+});

@@ -1,0 +1,114 @@
+// Short real switching experiments on the cannon-es spider with the scripted controllers, the
+// random schedule, and the per-controller sensor adapter against an episode with those sensors.
+import { describe, expect, it } from 'vitest';
+import type { Controller } from '../../src/core/controller';
+import { REST_POSE_SPEC, SINE_GAIT_SPEC } from '../../src/control/controller-specs';
+import { runResponsiveness } from '../../src/control/responsiveness';
+import { robustnessSchedule, runRobustness } from '../../src/control/robustness';
+import { SensorAdapter } from '../../src/control/sensor-adapter';
+import { robustnessSettings } from '../../src/control/settings';
+import { Episode } from '../../src/sim/episode';
+
+const pair = { stand: REST_POSE_SPEC, walk: SINE_GAIT_SPEC };
+const dt = 1 / 60;
+
+describe('responsiveness with the scripted controllers', () => {
+  const r = JSON.parse(JSON.stringify(runResponsiveness(pair, { cycles: 2, phaseSeconds: 2 })));
+
+  it('gives response times per threshold, switches, falls and interlocks as plain JSON', () => {
+    expect(r.experiment).toBe('responsiveness');
+    expect([r.stand, r.walk]).toEqual(['rest-pose', 'sine-gait']);
+    expect(r.switches.map((w: { from: string; to: string }) => `${w.from}>${w.to}`)).toEqual(['walk>stand', 'stand>walk', 'walk>stand', 'stand>walk']);
+    expect(r.switches.map((w: { time: number }) => w.time)).toEqual([2, 4, 6, 8].map((t) => expect.closeTo(t, 9)));
+    expect(r.thresholds.map((t: { switch: string; crossing: string; threshold: number }) => [t.switch, t.crossing, t.threshold])).toEqual([
+      ['walk-to-stand', 'below', 1],
+      ['walk-to-stand', 'below', 0.1],
+      ['stand-to-walk', 'above', 0.5],
+      ['stand-to-walk', 'above', 1.5],
+    ]);
+    for (const t of r.thresholds) {
+      for (const m of [t.first, t.sustained]) {
+        expect(m.times).toHaveLength(2);
+        expect(m.reached + m.missed).toBe(2);
+        if (m.reached > 0) expect(m.mean).toBeGreaterThan(0);
+      }
+    }
+    expect(r.run).toMatchObject({ end: 'completed', switchCount: 4, falls: 0, interlocks: 0 });
+    expect(r.run.seconds).toBeCloseTo(10, 9);
+  });
+
+  it('the walker walks and the stander stands: the stop is reached, and walking phases are far faster', () => {
+    const stopped = r.thresholds.find((t: { threshold: number }) => t.threshold === 0.1);
+    expect(stopped.first.reached).toBe(2);
+    const speeds = (role: string) => r.phaseSpeeds.filter((p: { role: string }) => p.role === role).map((p: { speed: number }) => p.speed);
+    expect(speeds('walk')).toHaveLength(3);
+    for (const w of speeds('walk')) for (const s of speeds('stand')) expect(w).toBeGreaterThan(5 * s);
+  });
+});
+
+describe('robustness', () => {
+  it('draws alternating phases of seeded random length that fill the run exactly', () => {
+    const s = robustnessSettings({ minutes: 2 });
+    const a = robustnessSchedule(s, 3, dt);
+    expect(robustnessSchedule(s, 3, dt)).toEqual(a);
+    expect(robustnessSchedule(s, 4, dt)).not.toEqual(a);
+    expect(a.reduce((n, p) => n + p.steps, 0)).toBe(7200);
+    a.forEach((p, i) => {
+      expect(p.role).toBe(i % 2 === 0 ? 'walk' : 'stand');
+      if (i < a.length - 1) {
+        expect(p.steps).toBeGreaterThanOrEqual(30);
+        expect(p.steps).toBeLessThanOrEqual(300);
+      }
+    });
+    expect(a.length).toBeGreaterThan(20);
+  });
+
+  it('a short run with the scripted pair: per-seed figures and totals, a pure function of its settings', () => {
+    const settings = { seeds: 1, firstSeed: 5, minutes: 0.15, soloSeconds: 3, regainMinPhaseSeconds: 2 };
+    const r = runRobustness(pair, settings);
+    expect(r.perSeed).toHaveLength(1);
+    const p = r.perSeed[0]!;
+    expect(p.seed).toBe(5);
+    expect(p.soloSpeed).toBeGreaterThan(0.3);
+    expect(p.run).toMatchObject({ end: 'completed', falls: 0, interlocks: 0 });
+    expect(p.walkPhases.length).toBeGreaterThan(0);
+    for (const w of p.walkPhases) expect(w.relativeSpeed).toBeGreaterThan(0);
+    expect(r.totals).toMatchObject({ seeds: 1, falls: 0, interlocks: 0, failedRuns: 0, switches: p.run.switchCount });
+    expect(r.totals.regainJudged).toBe(p.walkPhases.filter((w) => w.endRelativeSpeed !== null).length);
+    expect(runRobustness(pair, settings)).toEqual(r);
+  });
+
+  it('rejects bad settings naming the field', () => {
+    expect(() => robustnessSettings({ minIntervalSeconds: 3, maxIntervalSeconds: 1 })).toThrow(/maxIntervalSeconds/);
+    expect(() => robustnessSettings({ bogus: 1 } as never)).toThrow(/bogus|Unrecognized/);
+  });
+});
+
+/** Keeps a copy of every input vector it was given. */
+class Recorder implements Controller {
+  readonly seen: Float64Array[] = [];
+  reset(): void {}
+  act(inputs: Float64Array, _t: number, outputs: Float64Array): void {
+    this.seen.push(inputs.slice());
+    outputs.fill(0.1);
+  }
+}
+
+describe('SensorAdapter', () => {
+  it('gives its controller exactly what an episode with those sensor settings would', () => {
+    const sensors = { attitude: 'thesis-raw', clock: 'constant' } as const;
+    const direct = new Recorder();
+    const ep1 = new Episode(direct, { task: 'stand' }, 0, { seconds: 0.25, sensors });
+    ep1.run();
+    const inner = new Recorder();
+    const plain = new Recorder();
+    const ep2 = new Episode(plain, { task: 'stand' }, 0, { seconds: 0.25 });
+    const adapted = new SensorAdapter(inner, sensors, ep2);
+    // Both see the episode's step: the plain recorder its default inputs, the adapter's its own.
+    ep2.setController({ reset: () => adapted.reset(), act: (i, t, o) => (plain.act(i, t, o), adapted.act(i, t, o)) });
+    ep2.run();
+    expect(inner.seen).toHaveLength(15);
+    expect(inner.seen).toEqual(direct.seen);
+    expect(plain.seen[3]).not.toEqual(inner.seen[3]);
+  });
+});
