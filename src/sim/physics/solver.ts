@@ -280,8 +280,10 @@ export class FlatSolver extends Solver {
    * Post-stabilisation: after the step's integration, move the tree's bodies (positions and
    * orientations, not velocities) so that the hinge rows' position errors vanish, by one exact
    * tree solve of (J M⁻¹ Jᵀ) Δλ = −g. Light fast segments otherwise drift apart at their pivots.
+   * (refactor = false keeps the last factorisation: cheaper, but measured to let limit errors
+   * reach 20°+ in the stress test, so every pass refactors by default.)
    */
-  project(world: World): void {
+  project(world: World, refactor = true): void {
     const tree = this.tree;
     if (!tree) return;
     for (const c of this.treeConstraints) c.update();
@@ -310,6 +312,7 @@ export class FlatSolver extends Solver {
       const o = k * 12;
       const GA = e.jacobianElementA;
       const GB = e.jacobianElementB;
+      tree.live[k] = live ? 1 : 0;
       if (live) {
         tree.Jh[o] = GA.spatial.x; tree.Jh[o + 1] = GA.spatial.y; tree.Jh[o + 2] = GA.spatial.z;
         tree.Jh[o + 3] = GA.rotational.x; tree.Jh[o + 4] = GA.rotational.y; tree.Jh[o + 5] = GA.rotational.z;
@@ -325,9 +328,11 @@ export class FlatSolver extends Solver {
     }
     const bodies = world.bodies;
     this.ensure(1, bodies.length);
-    for (let i = 0; i < bodies.length; i++) bodies[i]!.updateSolveMassProperties();
-    this.fillMass(bodies);
-    tree.factor(this.invMass, this.inertiaWorld);
+    if (refactor) {
+      for (let i = 0; i < bodies.length; i++) bodies[i]!.updateSolveMassProperties();
+      this.fillMass(bodies);
+      tree.factor(this.invMass, this.inertiaWorld);
+    }
     if (this.projDx.length < bodies.length * 6) this.projDx = new Float64Array(bodies.length * 6);
     const dx = this.projDx;
     dx.fill(0);
@@ -371,6 +376,7 @@ export class FlatSolver extends Solver {
     tree.Jh.set(this.J.subarray(nS * 12, (nS + nT) * 12));
     for (let r = 0; r < nT; r++) tree.eps[r] = this.rowF[(nS + r) * 7 + 2]!;
     this.fixed.fill(0);
+    for (let k = 0; k < nT; k++) tree.live[k] = this.treeRows[k]!.enabled ? 1 : 0;
     // A motor and a limit on the same hinge share one axis: in the block they would be linearly
     // dependent. Near a limit the motor leaves the block and is solved row by row (fixed = 2).
     for (let k = 0; k + HINGE_ROWS <= nT; k += HINGE_ROWS) {
@@ -378,8 +384,7 @@ export class FlatSolver extends Solver {
       const limit = this.treeRows[k + 6]!;
       if (motor.enabled && limit.enabled) {
         this.fixed[k + 5] = 2;
-        tree.Jh.fill(0, (k + 5) * 12, (k + 6) * 12);
-        tree.eps[k + 5] = 1;
+        tree.live[k + 5] = 0;
       }
     }
     this.fillMass(bodies);
@@ -472,8 +477,7 @@ export class FlatSolver extends Solver {
         this.addImpulse(r, bound - lambda[r]!);
         tot += Math.abs(bound - lambda[r]!);
         fixed[k] = 1;
-        tree.Jh.fill(0, k * 12, k * 12 + 12);
-        tree.eps[k] = 1;
+        tree.live[k] = 0;
       }
       tree.factor(this.invMass, this.inertiaWorld);
     }

@@ -76,6 +76,10 @@ export class TreeSolver {
   readonly Jh: Float64Array;
   /** Per hinge row: regularisation eps. Filled by the caller. */
   readonly eps: Float64Array;
+  /** Per hinge row: 1 = in the block, 0 = left out (its Δλ is 0). Set by the caller before factor(). */
+  readonly live: Uint8Array;
+  /** Per hinge: its live rows' indices, compacted. */
+  private readonly rowOf: Int32Array;
 
   constructor(bodyWorld: readonly number[], rootWorld: number, hinges: readonly TreeHinge[]) {
     const nb = bodyWorld.length;
@@ -124,22 +128,28 @@ export class TreeSolver {
     this.sign = new Float64Array(n);
     this.Jh = new Float64Array(nh * HINGE_ROWS * 12);
     this.eps = new Float64Array(nh * HINGE_ROWS);
+    this.live = new Uint8Array(nh * HINGE_ROWS).fill(1);
+    this.rowOf = new Int32Array(nh * HINGE_ROWS);
   }
 
-  /** Factors the KKT matrix for the current Jacobians (Jh, eps) and masses (per world body). */
+  /** Factors the KKT matrix for the current Jacobians (Jh, eps), live rows and masses (per world body). */
   factor(invMass: Float64Array, inertiaWorld: Float64Array): void {
-    const { D, E, L, Jh, dim, order, parentNode, nb } = this;
+    const { D, E, L, Jh, dim, order, parentNode, nb, live, rowOf } = this;
     const DD = MAXD * MAXD;
     const EL = MAXD * 6;
+    // Hinge nodes keep only their live rows (a switched-off limit or motor costs nothing).
     // Off-diagonal blocks: body b under hinge k: H(b, k) = −J(k, child)ᵀ; hinge k over body p: H(k, p) = −J(k, parent).
     for (let k = 0; k < this.nh; k++) {
       const hn = nb + k;
+      let m = 0;
+      for (let r = 0; r < HINGE_ROWS; r++) if (live[k * HINGE_ROWS + r]) rowOf[k * HINGE_ROWS + m++] = r;
+      dim[hn] = m;
       const b = this.hingeChild[k]!;
-      for (let r = 0; r < HINGE_ROWS; r++) {
-        const jo = (k * HINGE_ROWS + r) * 12;
+      for (let q = 0; q < m; q++) {
+        const jo = (k * HINGE_ROWS + rowOf[k * HINGE_ROWS + q]!) * 12;
         for (let c = 0; c < 6; c++) {
-          E[b * EL + c * HINGE_ROWS + r] = -Jh[jo + c]!;
-          E[hn * EL + r * 6 + c] = -Jh[jo + 6 + c]!;
+          E[b * EL + c * m + q] = -Jh[jo + c]!;
+          E[hn * EL + q * 6 + c] = -Jh[jo + 6 + c]!;
         }
       }
     }
@@ -156,7 +166,7 @@ export class TreeSolver {
         this.sign[i] = 1;
       } else {
         const k = i - nb;
-        for (let r = 0; r < d; r++) D[o + r * d + r] = -this.eps[k * HINGE_ROWS + r]!;
+        for (let q = 0; q < d; q++) D[o + q * d + q] = -this.eps[k * HINGE_ROWS + rowOf[k * HINGE_ROWS + q]!]!;
         this.sign[i] = -1;
       }
       // D_i −= Σ_children E_cᵀ L_c
@@ -192,12 +202,13 @@ export class TreeSolver {
    * (6 per world body; bodies outside the tree are left alone).
    */
   solve(res: Float64Array, dl: Float64Array, dv: Float64Array): void {
-    const { x, L, dim, order, parentNode, nb } = this;
+    const { x, L, dim, order, parentNode, nb, rowOf } = this;
     const n = order.length;
     const EL = MAXD * 6;
     for (let i = 0; i < nb; i++) x.fill(0, i * MAXD, i * MAXD + 6);
     for (let k = 0; k < this.nh; k++) {
-      for (let r = 0; r < HINGE_ROWS; r++) x[(nb + k) * MAXD + r] = -res[k * HINGE_ROWS + r]!;
+      const m = dim[nb + k]!;
+      for (let q = 0; q < m; q++) x[(nb + k) * MAXD + q] = -res[k * HINGE_ROWS + rowOf[k * HINGE_ROWS + q]!]!;
     }
     for (let oi = 0; oi < n; oi++) {
       const i = order[oi]!;
@@ -228,8 +239,10 @@ export class TreeSolver {
       const w = this.bodyWorld[i]! * 6;
       for (let r = 0; r < 6; r++) dv[w + r] = x[i * MAXD + r]!;
     }
+    dl.fill(0, 0, this.nh * HINGE_ROWS);
     for (let k = 0; k < this.nh; k++) {
-      for (let r = 0; r < HINGE_ROWS; r++) dl[k * HINGE_ROWS + r] = x[(nb + k) * MAXD + r]!;
+      const m = dim[nb + k]!;
+      for (let q = 0; q < m; q++) dl[k * HINGE_ROWS + rowOf[k * HINGE_ROWS + q]!] = x[(nb + k) * MAXD + q]!;
     }
   }
 }
