@@ -24,9 +24,19 @@ export interface WalkPhaseResult {
   readonly endRelativeSpeed: number | null;
 }
 
+/** The walker alone: the reference speed, and its own falls and interlocks as a baseline. */
+export interface SoloResult {
+  readonly speed: number;
+  readonly seconds: number;
+  readonly falls: number;
+  readonly vitalSeconds: number;
+  readonly interlocks: number;
+}
+
 export interface SeedResult {
   readonly seed: number;
   readonly soloSpeed: number;
+  readonly solo: SoloResult;
   readonly run: RunSummary;
   /** Walk phases that follow a switch (a run that starts walking does not count its first phase). */
   readonly walkPhases: readonly WalkPhaseResult[];
@@ -86,12 +96,19 @@ function runOptions(s: RobustnessSettings, seed: number, dt: number): SwitchingR
   };
 }
 
-/** The walker alone from the same start: its mean walking speed over soloSeconds. */
-export function soloWalkingSpeed(pair: ControllerPair, s: RobustnessSettings, seed: number): number {
+/** The walker alone from the same start for soloSeconds: its mean walking speed, falls and interlocks. */
+export function soloWalk(pair: ControllerPair, s: RobustnessSettings, seed: number): SoloResult {
   const dt = resolveSpiderOptions({}).controlDt;
   const steps = Math.round(s.soloSeconds / dt);
   const run = new SwitchingRun(pair, [{ role: 'walk', steps }], runOptions(s, seed, dt)).run();
-  return meanWalkingSpeed(run.position, 0, run.stepCount, Math.max(1, Math.round(s.speedWindowSeconds / dt)), dt);
+  const summary = summarizeRun(run, s.fallMergeSeconds);
+  return {
+    speed: meanWalkingSpeed(run.position, 0, run.stepCount, Math.max(1, Math.round(s.speedWindowSeconds / dt)), dt),
+    seconds: summary.seconds,
+    falls: summary.falls,
+    vitalSeconds: summary.vitalSeconds,
+    interlocks: summary.interlocks,
+  };
 }
 
 /** The run of one seed, not yet stepped (the app can step it live). */
@@ -100,8 +117,9 @@ export function robustnessRun(pair: ControllerPair, s: RobustnessSettings, seed:
   return new SwitchingRun(pair, robustnessSchedule(s, seed, dt), runOptions(s, seed, dt));
 }
 
-export function analyseRobustnessSeed(run: SwitchingRun, s: RobustnessSettings, seed: number, soloSpeed: number): SeedResult {
+export function analyseRobustnessSeed(run: SwitchingRun, s: RobustnessSettings, seed: number, solo: SoloResult): SeedResult {
   const dt = run.dt;
+  const soloSpeed = solo.speed;
   const window = Math.max(1, Math.round(s.speedWindowSeconds / dt));
   const judgeFrom = Math.max(window, Math.round(s.regainMinPhaseSeconds / dt));
   const walkPhases: WalkPhaseResult[] = [];
@@ -123,6 +141,7 @@ export function analyseRobustnessSeed(run: SwitchingRun, s: RobustnessSettings, 
   return {
     seed,
     soloSpeed,
+    solo,
     run: summarizeRun(run, s.fallMergeSeconds),
     walkPhases,
     meanRelativeSpeed: rel.length ? rel.reduce((a, b) => a + b, 0) / rel.length : null,
@@ -142,11 +161,11 @@ export function runRobustness(pair: ControllerPair, raw: RobustnessSettingsInput
   const s = robustnessSettings(raw);
   const dt = resolveSpiderOptions({}).controlDt;
   // Without a perturbation every seed starts alike, so the walker alone runs once.
-  let sharedSolo: number | null = null;
+  let sharedSolo: SoloResult | null = null;
   const perSeed: SeedResult[] = [];
   for (let k = 0; k < s.seeds; k++) {
     const seed = s.firstSeed + k;
-    const solo = s.perturbation ? soloWalkingSpeed(pair, s, seed) : (sharedSolo ??= soloWalkingSpeed(pair, s, seed));
+    const solo = s.perturbation ? soloWalk(pair, s, seed) : (sharedSolo ??= soloWalk(pair, s, seed));
     const result = analyseRobustnessSeed(robustnessRun(pair, s, seed).run(), s, seed, solo);
     perSeed.push(result);
     progress.onSeed?.(result, k, s.seeds);

@@ -2,7 +2,7 @@
 // do to the incoming controller's state, and the optional output blend.
 import { describe, expect, it } from 'vitest';
 import type { Controller } from '../../src/core/controller';
-import { ControllerSwitcher } from '../../src/control/switcher';
+import { ControllerSwitcher, type SwitcherSettings } from '../../src/control/switcher';
 
 /** Outputs base + the number of steps it has taken since its last reset (its "recurrent state"). */
 class Counter implements Controller {
@@ -27,10 +27,10 @@ function stepValue(s: Controller): number {
   return out[0]!;
 }
 
-function pair(settings: ConstructorParameters<typeof ControllerSwitcher>[2] = {}) {
+function pair(settings: Partial<SwitcherSettings> = {}) {
   const stand = new Counter(100);
   const walk = new Counter(200);
-  const s = new ControllerSwitcher({ stand, walk }, 'stand', settings);
+  const s = new ControllerSwitcher<'stand' | 'walk'>({ stand, walk }, 'stand', settings);
   return { stand, walk, s };
 }
 

@@ -107,7 +107,9 @@ function printRobustness(r: RobustnessResult, wall: number): void {
   }
   const t = r.totals;
   out.push(`total: ${t.switches} switches, ${t.falls} falls (${t.seedsWithFalls} seeds), ${t.interlocks} interlocks (${t.seedsWithInterlocks} seeds), ${t.walkPhases} walk phases`);
-  out.push(`walking speed relative to the walker alone (${f(r.perSeed[0]?.soloSpeed ?? null, 3)} units/s): mean ${f(t.meanRelativeSpeed)}, min ${f(t.minRelativeSpeed)}`);
+  const solo = r.perSeed[0]?.solo;
+  if (solo) out.push(`the walker alone, ${f(solo.seconds, 0)} s: ${f(solo.speed, 3)} units/s, ${solo.falls} falls (${f(solo.vitalSeconds, 1)} s with a vital part down), ${solo.interlocks} interlocks`);
+  out.push(`walking speed relative to the walker alone: mean ${f(t.meanRelativeSpeed)}, min ${f(t.minRelativeSpeed)}`);
   out.push(`regained ≥ ${s.regainFraction} of solo speed by the end of ${t.regainPassed}/${t.regainJudged} walk phases ≥ ${s.regainMinPhaseSeconds} s: ${t.regainedAfterEverySwitch ? 'yes, after every one' : 'no'}`);
   out.push(`${f(t.seeds * s.minutes * 60, 0)} simulated s in ${f(wall, 1)} s wall`);
   process.stdout.write(`${out.join('\n')}\n`);
