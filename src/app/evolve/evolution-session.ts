@@ -1,0 +1,250 @@
+/**
+ * An evolution run in the browser, without the DOM: EvolutionRun over a pool of Web Workers
+ * (createBrowserWorkerPool, hardwareConcurrency − 1 workers, at least 1), driven one generation at
+ * a time, with events for the UI and a checkpoint after every generation for autosave.
+ *
+ * Pause aborts the generation under way at once (the workers stop, the CPU is free) but keeps every
+ * evaluation that had finished; resume evaluates only the rest (ResumableEvaluator). Evaluations
+ * are pure functions of (genome, settings, generation, genome id), so a paused run resumes exactly
+ * as if it had never paused — at the cost of the evaluations that were running, not a generation.
+ *
+ * The champion file is made as `cli train` makes it (same EvolutionRun, same seeds, same
+ * provenance), so the same settings give the same bytes in the browser and on the command line.
+ */
+import type { Checkpoint } from '../../evolution/checkpoint';
+import { makeCheckpoint, restoreCheckpoint } from '../../evolution/checkpoint';
+import { championFileText } from '../../evolution/champion-file';
+import { createBrowserWorkerPool, defaultBrowserPoolSize } from '../../evolution/browser-worker-endpoint';
+import type { GenomeEvaluation, GenomeJob } from '../../evolution/evaluate-genome';
+import { EvolutionRun, type Champion, type GenerationRecord, type GenomeEvaluator } from '../../evolution/evolution-run';
+import type { GenomeData } from '../../core/neat/genome-types';
+import type { RunSettings } from '../../evolution/run-settings';
+import { ResumableEvaluator } from './resumable-evaluator';
+
+/** The provenance `cli train` writes into its champion files (src/cli/train-reporters.ts). */
+export const TRAIN_CHAMPION_SOURCE = 'spider-evolution train';
+
+export type SessionState = 'idle' | 'running' | 'paused' | 'done' | 'error';
+
+export interface SessionEvents {
+  state: { state: SessionState; error?: string };
+  'generation-start': { generation: number; genomes: readonly GenomeData[]; target: number };
+  progress: { generation: number; done: number; total: number };
+  'generation-end': GenerationEnd;
+  error: { message: string; error: unknown };
+}
+
+export interface GenerationEnd {
+  record: GenerationRecord;
+  history: readonly GenerationRecord[];
+  /** The best genome of this generation (record.bestGenomeId) and its fitness. */
+  generationChampion: { genome: GenomeData; fitness: number } | null;
+  /** The best genome of the run so far. */
+  champion: Champion | null;
+  /** The run's champion as a genome file: what `cli train` writes for the same settings. */
+  championText: string | null;
+  /** The run between generations (plain JSON data): autosave it, restore() it. */
+  checkpoint: Checkpoint;
+  /** The generation to evaluate next, and the last one to evaluate. */
+  generation: number;
+  target: number;
+}
+
+export interface EvolutionSessionOptions {
+  /** Makes the evaluator of a run (default: a browser worker pool over the 'genome' handler). */
+  createEvaluator?: (settings: RunSettings, workers: number) => GenomeEvaluator;
+  /** Workers for the default pool (default: hardwareConcurrency − 1, at least 1). */
+  workers?: number;
+  /** Per-evaluation time limit of the default pool, ms (default: the pool's). */
+  timeLimitMs?: number;
+}
+
+type Listener<K extends keyof SessionEvents> = (event: SessionEvents[K]) => void;
+
+export class EvolutionSession {
+  private run: EvolutionRun | null = null;
+  private evaluator: ResumableEvaluator | null = null;
+  private target = 0;
+  private current: SessionState = 'idle';
+  private abort: AbortController | null = null;
+  private loop: Promise<void> | null = null;
+  private readonly listeners = new Map<keyof SessionEvents, Set<(e: never) => void>>();
+  private readonly workers: number;
+
+  constructor(private readonly opts: EvolutionSessionOptions = {}) {
+    this.workers = Math.max(1, Math.floor(opts.workers ?? defaultBrowserPoolSize()));
+  }
+
+  get state(): SessionState {
+    return this.current;
+  }
+
+  /** The generation to evaluate next (0 before the first), or null without a run. */
+  get generation(): number | null {
+    return this.run?.generation ?? null;
+  }
+
+  get settings(): RunSettings | null {
+    return this.run?.settings ?? null;
+  }
+
+  get history(): readonly GenerationRecord[] {
+    return this.run?.history ?? [];
+  }
+
+  /** Subscribes to an event; returns the unsubscribe function. */
+  on<K extends keyof SessionEvents>(type: K, listener: Listener<K>): () => void {
+    let set = this.listeners.get(type);
+    if (!set) this.listeners.set(type, (set = new Set()));
+    set.add(listener as (e: never) => void);
+    return () => set.delete(listener as (e: never) => void);
+  }
+
+  /** Starts a new run (a running one is reset first) and evaluates up to `untilGeneration` generations. */
+  async start(settings: RunSettings, untilGeneration: number): Promise<void> {
+    const run = EvolutionRun.create(settings); // validates before anything is torn down
+    await this.reset();
+    this.begin(run, untilGeneration);
+  }
+
+  /** Continues a checkpointed run (an autosave, a file) up to `untilGeneration` generations. */
+  async restore(checkpoint: Checkpoint | string, untilGeneration: number): Promise<void> {
+    const text = typeof checkpoint === 'string' ? checkpoint : JSON.stringify(checkpoint);
+    const run = restoreCheckpoint(text, 'checkpoint'); // throws, naming the problem, before any change
+    await this.reset();
+    this.begin(run, untilGeneration);
+  }
+
+  /** Stops the generation under way at once, keeping its finished evaluations. */
+  async pause(): Promise<void> {
+    if (this.current !== 'running') return;
+    this.setState('paused');
+    this.abort?.abort(new Error('paused'));
+    await this.loop;
+  }
+
+  /** Goes on from where pause() stopped, evaluating only what had not finished. */
+  resume(): void {
+    if (this.current !== 'paused' || !this.run) return;
+    this.setState('running');
+    this.loop = this.generations();
+  }
+
+  /** Changes how many generations to evaluate in all (a done run can then be resumed). */
+  extend(untilGeneration: number): void {
+    this.target = untilGeneration;
+    if (this.current === 'done' && this.run && this.run.generation < untilGeneration) this.setState('paused');
+  }
+
+  /** Drops the run and its workers. */
+  async reset(): Promise<void> {
+    this.abort?.abort(new Error('reset'));
+    const loop = this.loop;
+    const evaluator = this.evaluator;
+    this.loop = null;
+    this.evaluator = null;
+    this.run = null;
+    await loop;
+    await evaluator?.close();
+    if (this.current !== 'idle') this.setState('idle');
+  }
+
+  /** The checkpoint of the run between generations, or null without a run. */
+  checkpoint(): Checkpoint | null {
+    return this.run ? makeCheckpoint(this.run) : null;
+  }
+
+  /** The champion so far as a genome file (byte for byte what `cli train` writes), or null. */
+  championFileText(): string | null {
+    const champion = this.run?.champion();
+    return this.run && champion ? championFileText(champion, this.run.settings, { source: TRAIN_CHAMPION_SOURCE }) : null;
+  }
+
+  /** Resolves when the run stops (done, paused, reset or failed). */
+  async settled(): Promise<void> {
+    await this.loop;
+  }
+
+  private begin(run: EvolutionRun, untilGeneration: number): void {
+    const create = this.opts.createEvaluator ?? ((s: RunSettings, n: number) => this.defaultPool(s, n));
+    this.run = run;
+    this.target = untilGeneration;
+    this.evaluator = new ResumableEvaluator(create(run.settings, this.workers));
+    this.setState('running');
+    this.loop = this.generations();
+  }
+
+  private defaultPool(settings: RunSettings, workers: number): GenomeEvaluator {
+    return createBrowserWorkerPool<GenomeJob, GenomeEvaluation, RunSettings>({
+      handler: 'genome',
+      context: settings,
+      size: workers,
+      ...(this.opts.timeLimitMs !== undefined ? { timeLimitMs: this.opts.timeLimitMs } : {}),
+    });
+  }
+
+  private async generations(): Promise<void> {
+    const run = this.run!;
+    const evaluator = this.evaluator!;
+    while (this.current === 'running' && this.run === run && run.generation < this.target) {
+      const abort = new AbortController();
+      this.abort = abort;
+      let genomes: readonly GenomeData[] = [];
+      try {
+        const record = await run.step(
+          evaluator,
+          [
+            {
+              onGenerationStart: (generation, g) => {
+                genomes = g;
+                this.emit('generation-start', { generation, genomes: g, target: this.target });
+              },
+              onProgress: (done, total) => this.emit('progress', { generation: run.generation, done, total }),
+            },
+          ],
+          abort.signal,
+        );
+        this.emitGenerationEnd(run, record, genomes);
+      } catch (err) {
+        if (abort.signal.aborted) return; // paused or reset: the generation is finished on resume
+        const message = err instanceof Error ? err.message : String(err);
+        this.setState('error', message);
+        this.emit('error', { message, error: err });
+        return;
+      } finally {
+        if (this.abort === abort) this.abort = null;
+      }
+    }
+    if (this.current === 'running' && this.run === run) this.setState('done');
+  }
+
+  private emitGenerationEnd(run: EvolutionRun, record: GenerationRecord, genomes: readonly GenomeData[]): void {
+    const best = genomes.find((g) => g.id === record.bestGenomeId);
+    this.emit('generation-end', {
+      record,
+      history: run.history,
+      generationChampion: best ? { genome: best, fitness: record.best } : null,
+      champion: run.champion(),
+      championText: this.championFileText(),
+      checkpoint: makeCheckpoint(run),
+      generation: run.generation,
+      target: this.target,
+    });
+  }
+
+  private setState(state: SessionState, error?: string): void {
+    this.current = state;
+    this.emit('state', error === undefined ? { state } : { state, error });
+  }
+
+  private emit<K extends keyof SessionEvents>(type: K, event: SessionEvents[K]): void {
+    for (const listener of [...(this.listeners.get(type) ?? [])]) {
+      try {
+        (listener as Listener<K>)(event);
+      } catch (err) {
+        // A failing listener must not stop the run; report it once (not from the error event itself).
+        if (type !== 'error') this.emit('error', { message: `a '${type}' listener threw: ${err instanceof Error ? err.message : String(err)}`, error: err });
+      }
+    }
+  }
+}

@@ -1,0 +1,173 @@
+/**
+ * Evolution throughput: genome evaluations per second over 1..N Node worker threads on the walk
+ * task (the thesis's settings, defaultRunSettings('walk')), and the parallel efficiency
+ * evals/s(k) ÷ (k × evals/s(1)). The genomes are a fixed population: the first `--genomes` of
+ * EvolutionRun.create with seed 1, evaluated as generation 0 (the same jobs a run would send).
+ *
+ * Every pool is made and warmed first (each worker evaluates one genome: thread start-up ~0.3 s,
+ * module load and JIT warm-up are not timed), then the timed batches run in rounds, each round
+ * timing every worker count once, so a change in the machine's load hits every count alike.
+ * Quoted: the median over `--runs` rounds, the load average before and after, and the time a
+ * 150-genome generation would take at that rate. The results of every pool are checked to be
+ * identical (an evaluation is a pure function of genome, settings and seed).
+ *
+ *   npm run --silent bench:evolve -- --json     one JSON line
+ *   npm run --silent bench:evolve                a table
+ *   options: --max-workers N (default: cores)  --genomes G (default 2·lcm(1..N), capped at 24)
+ *            --runs R (default 3)  --seconds T (scored, default 15)  --prep P (default 1)
+ */
+import { availableParallelism, cpus, loadavg } from 'node:os';
+import { parseArgs } from 'node:util';
+import type { Outcome } from '../../src/evolution/batch-evaluator';
+import type { GenomeEvaluation, GenomeJob } from '../../src/evolution/evaluate-genome';
+import { EvolutionRun } from '../../src/evolution/evolution-run';
+import { createNodeWorkerPool } from '../../src/evolution/node-worker-endpoint';
+import { defaultRunSettings, type RunSettings } from '../../src/evolution/run-settings';
+import type { WorkerPool } from '../../src/evolution/worker-pool';
+
+const { values } = parseArgs({
+  options: {
+    json: { type: 'boolean', default: false },
+    'max-workers': { type: 'string' },
+    genomes: { type: 'string' },
+    runs: { type: 'string', default: '3' },
+    seconds: { type: 'string', default: '15' },
+    prep: { type: 'string', default: '1' },
+  },
+  strict: true,
+});
+
+function intFlag(name: string, raw: string | undefined, fallback: number, min: number): number {
+  if (raw === undefined) return fallback;
+  const n = Number(raw);
+  if (!Number.isInteger(n) || n < min) throw new Error(`--${name}: expected an integer ≥ ${min}, got '${raw}'`);
+  return n;
+}
+
+function numFlag(name: string, raw: string, min: number): number {
+  const n = Number(raw);
+  if (!Number.isFinite(n) || n < min) throw new Error(`--${name}: expected a number ≥ ${min}, got '${raw}'`);
+  return n;
+}
+
+const gcd = (a: number, b: number): number => (b === 0 ? a : gcd(b, a % b));
+const lcmUpTo = (n: number): number => Array.from({ length: n }, (_, i) => i + 1).reduce((a, b) => (a * b) / gcd(a, b), 1);
+
+const cores = availableParallelism();
+const maxWorkers = intFlag('max-workers', values['max-workers'], cores, 1);
+// A multiple of every worker count, so no count is timed with idle workers in its last round.
+const genomeCount = intFlag('genomes', values.genomes, Math.min(24, 2 * lcmUpTo(maxWorkers)), 1);
+const runs = intFlag('runs', values.runs, 3, 1);
+const seconds = numFlag('seconds', values.seconds, 0.01);
+const prep = numFlag('prep', values.prep, 0);
+const GENERATION_SIZE = 150;
+
+const settings = defaultRunSettings('walk', {
+  seed: 1,
+  populationSize: Math.max(GENERATION_SIZE, genomeCount),
+  task: { seconds, preparationSeconds: prep },
+});
+const genomes = EvolutionRun.create(settings).genomes.slice(0, genomeCount);
+const jobs: GenomeJob[] = genomes.map((genome) => ({ id: genome.id, generation: 0, genome }));
+
+function median(xs: readonly number[]): number {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
+}
+
+const round2 = (x: number): number => Math.round(x * 100) / 100;
+const round3 = (x: number): number => Math.round(x * 1000) / 1000;
+
+type Pool = WorkerPool<GenomeJob, GenomeEvaluation, RunSettings>;
+
+/** The fitness of every job, failures named, for comparing pools. */
+function fingerprint(out: Map<number, Outcome<GenomeEvaluation>>): string {
+  return [...out].map(([id, o]) => `${id}:${o.ok ? o.result.fitness : `failed(${o.reason})`}`).join(',');
+}
+
+async function main(): Promise<void> {
+  const loadBefore = loadavg();
+  const counts = Array.from({ length: maxWorkers }, (_, i) => i + 1);
+  const pools = new Map<number, Pool>();
+  const times = new Map<number, number[]>(counts.map((k) => [k, []]));
+  let reference: string | null = null;
+  let consistent = true;
+  let failures = 0;
+  const check = (out: Map<number, Outcome<GenomeEvaluation>>): void => {
+    const f = fingerprint(out);
+    reference ??= f;
+    if (f !== reference) consistent = false;
+  };
+  try {
+    const warmStart = performance.now();
+    for (const k of counts) {
+      const pool = createNodeWorkerPool<GenomeJob, GenomeEvaluation, RunSettings>({ handler: 'genome', context: settings, size: k, timeLimitMs: 3_600_000 });
+      pools.set(k, pool);
+      // One genome per worker: every thread is started, loaded and JIT-warmed before timing.
+      await pool.evaluate(Array.from({ length: k }, (_, i) => jobs[i % jobs.length]!).map((j, i) => ({ ...j, id: i })));
+    }
+    const warmSeconds = (performance.now() - warmStart) / 1000;
+    for (let r = 0; r < runs; r++) {
+      // Alternate the order, so neither end of a round is always the more loaded one.
+      for (const k of r % 2 === 0 ? counts : [...counts].reverse()) {
+        const t0 = performance.now();
+        const out = await pools.get(k)!.evaluate(jobs);
+        times.get(k)!.push((performance.now() - t0) / 1000);
+        check(out);
+        if (r === 0 && k === 1) failures = [...out.values()].filter((o) => !o.ok).length;
+      }
+    }
+    const base = genomeCount / median(times.get(1)!);
+    const rows = counts.map((k) => {
+      const ts = times.get(k)!;
+      const evalsPerSecond = genomeCount / median(ts);
+      return {
+        workers: k,
+        evalsPerSecond: round3(evalsPerSecond),
+        speedup: round3(evalsPerSecond / base),
+        efficiency: round3(evalsPerSecond / (k * base)),
+        generation150Seconds: round2(GENERATION_SIZE / evalsPerSecond),
+        batchSeconds: ts.map(round3),
+      };
+    });
+    const result = {
+      bench: 'evolve',
+      task: 'walk',
+      episode: { scoredSeconds: seconds, preparationSeconds: prep, simulatedSeconds: seconds + prep },
+      genomes: genomeCount,
+      runs,
+      cores,
+      cpu: cpus()[0]?.model ?? 'unknown',
+      loadAverageBefore: loadBefore.map(round2),
+      loadAverageAfter: loadavg().map(round2),
+      warmupSeconds: round2(warmSeconds),
+      failedEvaluations: failures,
+      consistentResults: consistent,
+      workers: rows,
+    };
+    if (values.json) {
+      process.stdout.write(`${JSON.stringify(result)}\n`);
+      return;
+    }
+    process.stdout.write(
+      `evolve bench: walk, ${seconds} s scored + ${prep} s preparation, ${genomeCount} genomes, median of ${runs} rounds, ${cores} cores\n` +
+        `load average before ${result.loadAverageBefore.join(' ')}, after ${result.loadAverageAfter.join(' ')}; warm-up ${result.warmupSeconds} s\n\n` +
+        `workers  evals/s  speedup  efficiency  150-genome generation  batch seconds\n`,
+    );
+    for (const row of rows) {
+      process.stdout.write(
+        `${String(row.workers).padStart(7)}  ${row.evalsPerSecond.toFixed(3).padStart(7)}  ${row.speedup.toFixed(2).padStart(7)}  ` +
+          `${row.efficiency.toFixed(2).padStart(10)}  ${`${row.generation150Seconds.toFixed(1)} s`.padStart(21)}  ${row.batchSeconds.join(' ')}\n`,
+      );
+    }
+    process.stdout.write(`\nresults identical across worker counts: ${consistent ? 'yes' : 'NO'}; failed evaluations: ${failures}\n`);
+  } finally {
+    await Promise.all([...pools.values()].map((p) => p.close()));
+  }
+}
+
+main().catch((err: unknown) => {
+  process.stderr.write(`bench:evolve: ${err instanceof Error ? err.message : String(err)}\n`);
+  process.exitCode = 1;
+});
