@@ -1,35 +1,108 @@
 /**
- * Browser entry point: builds the sandbox session, the 3D scene, the panel and the test hook, and
- * runs the frame loop. Each frame: the fixed-step loop catches the simulation up with wall time,
- * then the scene draws whatever poses the simulation has now.
+ * Browser entry point: builds the sessions (drive, evolve's champion replay, sandbox), the 3D
+ * scene, the panel, the mode views and the test hook, and runs the frame loop. Each frame: the
+ * fixed-step loop catches the simulation up with wall time, then the scene draws whatever poses
+ * the simulation has now, then the mode's views refresh.
  */
 import './style.css';
-import { AppCore } from './app-core';
+import { AppCore, type AppMode } from './app-core';
+import { loadBundledChampions } from './drive/champion-slots';
+import { createDriveMode } from './drive/drive-mode';
+import { createEvolveMode } from './evolve-view/evolve-mode';
 import { startFrameLoop } from './frame-loop';
+import { CurrentGenome } from './genome/current-genome';
+import { createGenomePanel } from './genome/genome-panel';
+import { genomeFromLocation } from './genome-io/browser-io';
+import { loadGenomeText } from './genome-io/genome-load';
+import { ModeSwitch } from './modes';
 import { createPanel } from './panel';
+import { readQuality } from './quality';
 import { createSandboxSession } from './sandbox-session';
 import { createSpiderScene } from './scene/spider-scene';
-import { createTestHook, installTestHook } from './test-hook';
+import { createTestHook, installTestHook, type ExtraState } from './test-hook';
 
-function start(): void {
+async function start(): Promise<void> {
   const container = document.getElementById('stage');
-  if (!container) throw new Error('index.html has no #stage element');
+  const overlay = document.getElementById('app');
+  if (!container || !overlay) throw new Error('index.html has no #stage or #app element');
+  const quality = readQuality(window.location.search);
 
   const sandbox = createSandboxSession();
+  const scene = createSpiderScene(container, sandbox.bodies, quality);
   const core = new AppCore('sandbox', sandbox.session, { now: () => performance.now() });
-  const scene = createSpiderScene(container, sandbox.bodies);
+  const genome = new CurrentGenome();
+  const side = document.createElement('div');
+  side.id = 'side';
+  overlay.appendChild(side);
+  const genomePanel = createGenomePanel(side, overlay, genome);
+
+  const champions = await loadBundledChampions(import.meta.env.BASE_URL);
+  const drive = createDriveMode(overlay, core, champions, genome);
+  const evolve = createEvolveMode(side, { core, genome, genomePanel, scene, onSession: () => modes.refresh('evolve') });
+
+  const modes: ModeSwitch = new ModeSwitch(core, {
+    session: (mode: AppMode) => (mode === 'drive' ? drive.session : mode === 'evolve' ? evolve.session : sandbox.session),
+    entered: (mode: AppMode) => {
+      drive.setActive(mode === 'drive');
+      evolve.setActive(mode === 'evolve');
+      genomePanel.show(mode === 'evolve');
+    },
+  });
+  modes.set('drive');
+
   const panel = createPanel(core, {
     getFollow: () => scene.camera.follow,
     setFollow: (on) => {
       scene.camera.follow = on;
     },
+    setMode: (mode) => modes.set(mode),
   });
 
+  // A share link opens on its genome.
+  const shared = genomeFromLocation();
+  if (shared) genomePanel.apply(shared);
+
+  const extraState = (): ExtraState => {
+    const g = genome.value;
+    const e = evolve.state();
+    return {
+      generation: e.generation,
+      bestFitness: e.bestFitness,
+      evolution: e.evolution,
+      drive: {
+        slots: Object.fromEntries(
+          (['stand', 'walk'] as const).map((slot) => {
+            const f = drive.session.fill(slot);
+            return [slot, { origin: f.origin, label: f.label, connections: f.connections }];
+          }),
+        ),
+        distance: drive.session.distance(),
+        switches: drive.session.switches.length,
+        notes: [...drive.notes],
+      },
+      genome: g ? { id: g.file.genome.id, source: g.source, connections: g.connections, shownConnections: evolve.shownConnections() } : null,
+      message: drive.message ?? genomePanel.message,
+    };
+  };
   const frameCallbacks: (() => void)[] = [];
-  installTestHook(createTestHook(core, (cb) => frameCallbacks.push(cb)));
+  installTestHook(
+    createTestHook(core, (cb) => frameCallbacks.push(cb), {
+      state: extraState,
+      setMode: (mode) => modes.set(mode),
+      loadGenome: (json) => genomePanel.apply(loadGenomeText(typeof json === 'string' ? json : JSON.stringify(json), 'test hook')),
+      startEvolution: async (request) => {
+        modes.set('evolve');
+        await evolve.start(request);
+      },
+      evolution: (action) => evolve.action(action),
+      championFile: () => evolve.championFile(),
+      genomeText: () => genome.value?.text ?? null,
+      shareLink: () => evolve.shareLink(),
+    }),
+  );
 
   const poses = new Float64Array(core.current.bodyCount * 7);
-  let restarts = core.restarts;
+  let restarts = -1;
   let lastDrawnTime = Number.NaN;
   const frame = (wallTime: number, wallDt: number): void => {
     const t0 = performance.now();
@@ -45,6 +118,9 @@ function start(): void {
     lastDrawnTime = simTime;
     if (simChanged) core.current.readBodyPoses(poses);
     scene.draw(poses, core.sternum, wallDt, simChanged);
+    const speed = core.state().speed;
+    if (core.mode === 'drive') drive.update(speed, wallDt);
+    evolve.update(wallDt);
     panel.update(wallDt);
     core.frames.record(performance.now() - t0);
     for (const cb of frameCallbacks) cb();
@@ -71,8 +147,4 @@ function showError(error: unknown): void {
   console.error(error);
 }
 
-try {
-  start();
-} catch (error) {
-  showError(error);
-}
+start().catch(showError);

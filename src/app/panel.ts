@@ -1,12 +1,14 @@
 /**
- * The control panel (lil-gui): controller, play / pause / step / reset, speed, follow camera, and
- * read-outs. It acts only through AppCore and reads only AppCore's state, like the test hook.
+ * The control panel (lil-gui): mode, controller, play / pause / step / reset, speed, follow camera,
+ * and read-outs. It acts only through AppCore (and the mode switch) and reads only AppCore's
+ * state, like the test hook. The controller list follows the mode.
  */
 import GUI, { type Controller as GuiController } from 'lil-gui';
-import type { AppCore, AppState } from './app-core';
+import type { AppCore, AppMode, AppState } from './app-core';
 
 /** Human names for controller ids; unknown ids show as they are. */
-const CONTROLLER_LABELS: Record<string, string> = { rest: 'rest pose', sine: 'sine gait' };
+const CONTROLLER_LABELS: Record<string, string> = { rest: 'rest pose', sine: 'sine gait', stand: 'stand', walk: 'walk' };
+const MODE_LABELS: Record<string, AppMode> = { drive: 'drive', evolve: 'evolve', sandbox: 'sandbox' };
 const SPEEDS: Record<string, number> = { '0.25×': 0.25, '0.5×': 0.5, '1×': 1, '2×': 2, '4×': 4, '8×': 8 };
 /** Read-outs refresh at this many wall seconds, not every frame: text layout is not free. */
 const READOUT_PERIOD = 0.125;
@@ -14,6 +16,8 @@ const READOUT_PERIOD = 0.125;
 export interface PanelHooks {
   getFollow(): boolean;
   setFollow(on: boolean): void;
+  /** Mode changes go through the app's mode switch (views and sessions change with it). */
+  setMode?(mode: AppMode): void;
 }
 
 export interface Panel {
@@ -25,9 +29,13 @@ export interface Panel {
 export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLElement): Panel {
   const gui = new GUI({ title: 'Spider Evolution', width: 260, ...(container ? { container } : {}) });
 
-  const labels: Record<string, string> = {};
-  for (const name of core.controllerNames) labels[CONTROLLER_LABELS[name] ?? name] = name;
+  const labelsFor = (names: readonly string[]): Record<string, string> => {
+    const labels: Record<string, string> = {};
+    for (const name of names) labels[CONTROLLER_LABELS[name] ?? name] = name;
+    return labels;
+  };
   const params = {
+    mode: core.mode,
     controller: core.state().controller,
     speed: 1,
     follow: hooks.getFollow(),
@@ -38,14 +46,23 @@ export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLEl
   };
 
   const controllers: GuiController[] = [];
-  if (core.controllerNames.length > 0) {
+  if (hooks.setMode) {
+    const setMode = hooks.setMode;
     controllers.push(
       gui
-        .add(params, 'controller', labels)
-        .name('controller')
-        .onChange((name: string) => core.setController(name)),
+        .add(params, 'mode', MODE_LABELS)
+        .name('mode')
+        .onChange((mode: AppMode) => setMode(mode)),
     );
   }
+  let controllerNames = core.controllerNames.join('|');
+  // In its own folder: lil-gui re-adds a controller whose options change at the end of its parent.
+  const controllerFolder = gui.addFolder('controller');
+  let controllerCtl: GuiController = controllerFolder
+    .add(params, 'controller', labelsFor(core.controllerNames))
+    .name('active')
+    .onChange((name: string) => core.setController(name));
+  controllerFolder.show(core.controllerNames.length > 0);
   const playCtl = gui.add(params, 'play').name('▶ play');
   const pauseCtl = gui.add(params, 'pause').name('❚❚ pause');
   gui.add(params, 'step').name('step (1/60 s)');
@@ -85,13 +102,23 @@ export function createPanel(core: AppCore, hooks: PanelHooks, container?: HTMLEl
     // Play and pause are one action at a time: show only the one that applies.
     playCtl.show(!s.playing);
     pauseCtl.show(s.playing);
-    // Another caller (the test hook, later the keyboard) may have changed these.
+    // A mode change brings another list of controllers.
+    const names = core.controllerNames;
+    if (names.join('|') !== controllerNames) {
+      controllerNames = names.join('|');
+      params.controller = s.controller;
+      controllerCtl = controllerCtl.options(labelsFor(names)).onChange((name: string) => core.setController(name));
+      controllerFolder.show(names.length > 0);
+    }
+    // Another caller (the test hook, the keyboard) may have changed these.
     const follow = hooks.getFollow();
-    if (params.controller !== s.controller || params.speed !== s.speedFactor || params.follow !== follow) {
+    if (params.mode !== s.mode || params.controller !== s.controller || params.speed !== s.speedFactor || params.follow !== follow) {
+      params.mode = s.mode;
       params.controller = s.controller;
       params.speed = s.speedFactor;
       params.follow = follow;
       for (const c of controllers) c.updateDisplay();
+      controllerCtl.updateDisplay();
     }
   };
 

@@ -3,26 +3,94 @@
  * assert on the simulation's state instead of on pixels. Every call goes through the same AppCore
  * the panel uses.
  */
-import type { AppCore, AppState, PerfState } from './app-core';
+import type { AppCore, AppMode, AppState, PerfState } from './app-core';
+
+/** What the rest of the app adds to AppCore's state (evolution, drive, the selected genome). */
+export interface ExtraState {
+  /** Generations the evolution run has finished (0 before any; null: no run). */
+  generation: number | null;
+  /** Best fitness so far in the evolution run (null: none yet). */
+  bestFitness: number | null;
+  /** The evolution run: 'idle' | 'running' | 'paused' | 'done' | 'error', progress of the generation under way. */
+  evolution: {
+    status: string;
+    task: string | null;
+    progress: { done: number; total: number };
+    /** Points in the fitness plot and the species plot (one per finished generation). */
+    plotPoints: { fitness: number; species: number };
+    /** The champion replay's label and its simulated seconds, or null before a champion. */
+    replay: { label: string; generation: number; time: number } | null;
+    /** A saved run the app offers to resume (generation it was at), or null. */
+    resumeOffer: { generation: number } | null;
+    error: string | null;
+  };
+  drive: {
+    slots: Record<string, { origin: string; label: string; connections: number }>;
+    distance: number;
+    switches: number;
+    notes: string[];
+  };
+  /** The selected genome (substrate view, download, share), or null. */
+  genome: { id: number; source: string; connections: number; shownConnections: string | null } | null;
+  /** The last message shown to the user (a failed load, a note), or null. */
+  message: string | null;
+}
+
+export type HookState = AppState & Partial<ExtraState>;
+
+export interface EvolutionRequest {
+  task: 'stand' | 'walk';
+  population: number;
+  generations: number;
+  seed: number;
+  /** Worker count (default: the app's). */
+  workers?: number;
+  /** Scored seconds per episode (short for tests). */
+  seconds?: number;
+}
+
+/** The parts of the app beyond AppCore the hook can drive (main.ts wires them). */
+export interface HookExtras {
+  state(): ExtraState;
+  setMode(mode: AppMode): void;
+  /** Loads genome text (or a parsed object); 'ok', or the error message (nothing changes then). */
+  loadGenome(json: string | object): string;
+  /** Starts a run in evolve mode; resolves once it has started. */
+  startEvolution(request: EvolutionRequest): Promise<void>;
+  /** Evolution controls: pause, resume, reset; resumeSaved takes the resume offer. */
+  evolution(action: 'pause' | 'resume' | 'reset' | 'resume-saved' | 'dismiss-saved'): Promise<void>;
+  /** The champion file text the page offers for download (null before a champion). */
+  championFile(): string | null;
+  /** The selected genome's canonical file text and share link (null when none). */
+  genomeText(): string | null;
+  shareLink(): string | null;
+}
 
 export interface SpiderHook {
-  /** Snapshot: { mode, controller, simTime, sternum: { x, y, z }, speed, ... } (plain JSON). */
-  state(): AppState;
+  /** Snapshot: { mode, generation, bestFitness, controller, simTime, sternum: { x, y, z }, speed, ... } (plain JSON). */
+  state(): HookState;
+  setMode(mode: AppMode): HookState;
+  loadGenome(json: string | object): string;
+  startEvolution(request: EvolutionRequest): Promise<HookState>;
+  evolution(action: 'pause' | 'resume' | 'reset' | 'resume-saved' | 'dismiss-saved'): Promise<HookState>;
+  championFile(): string | null;
+  genomeText(): string | null;
+  shareLink(): string | null;
   /** Frame work time and frame interval statistics (last ≤ 600 frames) and the real-time factor. */
   perf(): PerfState;
   /** Names setController accepts in the current mode. */
   controllers(): string[];
-  setController(name: string): AppState;
-  play(): AppState;
-  pause(): AppState;
+  setController(name: string): HookState;
+  play(): HookState;
+  pause(): HookState;
   /** Pauses, then runs n control steps synchronously (default 1). */
-  step(n?: number): AppState;
+  step(n?: number): HookState;
   /** Fresh spider, same controller; keeps playing if it was. */
-  reset(): AppState;
+  reset(): HookState;
   /** Play speed, clamped to 0.25..8. */
-  setSpeed(factor: number): AppState;
+  setSpeed(factor: number): HookState;
   /** Resolves after the next n rendered frames (so a test can wait for drawing, not for time). */
-  frames(n?: number): Promise<AppState>;
+  frames(n?: number): Promise<HookState>;
 }
 
 declare global {
@@ -31,45 +99,69 @@ declare global {
   }
 }
 
+function missing(what: string): never {
+  throw new Error(`${what} is not available in this app`);
+}
+
 /** `onFrame` registers a callback run once after each rendered frame. */
-export function createTestHook(core: AppCore, onFrame: (callback: () => void) => void): SpiderHook {
-  const waiting: { left: number; resolve: (s: AppState) => void }[] = [];
+export function createTestHook(core: AppCore, onFrame: (callback: () => void) => void, extras?: HookExtras): SpiderHook {
+  const state = (): HookState => (extras ? { ...core.state(), ...extras.state() } : core.state());
+  const waiting: { left: number; resolve: (s: HookState) => void }[] = [];
   onFrame(() => {
     for (let i = waiting.length - 1; i >= 0; i--) {
       const w = waiting[i]!;
       if (--w.left <= 0) {
         waiting.splice(i, 1);
-        w.resolve(core.state());
+        w.resolve(state());
       }
     }
   });
   return {
-    state: () => core.state(),
+    state,
+    setMode(mode) {
+      if (!extras) missing('setMode');
+      extras.setMode(mode);
+      return state();
+    },
+    loadGenome: (json) => (extras ? extras.loadGenome(json) : missing('loadGenome')),
+    async startEvolution(request) {
+      if (!extras) missing('startEvolution');
+      await extras.startEvolution(request);
+      return state();
+    },
+    async evolution(action) {
+      if (!extras) missing('evolution');
+      await extras.evolution(action);
+      return state();
+    },
+    championFile: () => (extras ? extras.championFile() : null),
+    genomeText: () => (extras ? extras.genomeText() : null),
+    shareLink: () => (extras ? extras.shareLink() : null),
     perf: () => core.perf(),
     controllers: () => [...core.controllerNames],
     setController(name) {
       core.setController(name);
-      return core.state();
+      return state();
     },
     play() {
       core.play();
-      return core.state();
+      return state();
     },
     pause() {
       core.pause();
-      return core.state();
+      return state();
     },
     step(n = 1) {
       core.step(n);
-      return core.state();
+      return state();
     },
     reset() {
       core.reset();
-      return core.state();
+      return state();
     },
     setSpeed(factor) {
       core.setSpeed(factor);
-      return core.state();
+      return state();
     },
     frames(n = 1) {
       return new Promise((resolve) => waiting.push({ left: Math.max(1, Math.floor(n)), resolve }));

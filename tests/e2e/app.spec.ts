@@ -1,10 +1,10 @@
 /**
- * The built app in headless Chromium: it loads cleanly, draws something, its clock runs, and the
- * sine gait walks the spider forward. Assertions go through window.__spider (state, not pixels),
+ * The built app in headless Chromium: it loads cleanly (in drive mode), draws something, its clock
+ * runs, and in the sandbox the sine gait walks the spider forward. Assertions go through window.__spider (state, not pixels),
  * except one look at the canvas to make sure it is not blank.
  */
 import { expect, test, type Page } from '@playwright/test';
-import type { AppState } from '../../src/app/app-core';
+import type { HookState } from '../../src/app/test-hook';
 
 /** Collects console errors and uncaught exceptions from the moment the page opens. */
 function watchErrors(page: Page): string[] {
@@ -22,14 +22,15 @@ async function openApp(page: Page): Promise<void> {
   await page.evaluate(() => window.__spider!.frames(3));
 }
 
-const state = (page: Page): Promise<AppState> => page.evaluate(() => window.__spider!.state());
+const state = (page: Page): Promise<HookState> => page.evaluate(() => window.__spider!.state());
 
 test('loads without console errors and draws a non-blank scene', async ({ page }, testInfo) => {
   const errors = watchErrors(page);
   await openApp(page);
 
   const s = await state(page);
-  expect(s.mode).toBe('sandbox');
+  expect(s.mode).toBe('drive');
+  expect(s.generation).toBeNull();
   expect(typeof s.controller).toBe('string');
   expect(Number.isFinite(s.simTime)).toBe(true);
   expect(Object.keys(s.sternum).sort()).toEqual(['x', 'y', 'z']);
@@ -73,6 +74,7 @@ test('loads without console errors and draws a non-blank scene', async ({ page }
 test('the simulation clock advances while playing and stops while paused', async ({ page }) => {
   const errors = watchErrors(page);
   await openApp(page);
+  await page.evaluate(() => window.__spider!.setMode('sandbox'));
   await page.evaluate(() => window.__spider!.play());
   const t0 = (await state(page)).simTime;
   await page.waitForFunction((t) => window.__spider!.state().simTime > t + 0.2, t0, { timeout: 30_000 });
@@ -94,6 +96,7 @@ test('the simulation clock advances while playing and stops while paused', async
 test('the sine gait moves the sternum forward; the rest pose does not', async ({ page }) => {
   const errors = watchErrors(page);
   await openApp(page);
+  expect((await page.evaluate(() => window.__spider!.setMode('sandbox'))).mode).toBe('sandbox');
   const names = await page.evaluate(() => window.__spider!.controllers());
   expect(names).toEqual(expect.arrayContaining(['rest', 'sine']));
 

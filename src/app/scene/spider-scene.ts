@@ -7,10 +7,13 @@ import { createCameraRig, type CameraRig } from './camera-rig';
 import { createSpiderView } from './spider-view';
 import { createStage } from './stage';
 import { createViewport } from './viewport';
+import { QUALITIES, type Quality } from '../quality';
 
 export interface SpiderScene {
   readonly camera: CameraRig;
   readonly canvas: HTMLCanvasElement;
+  /** Render now whatever the meshes show (for picture export after posing them). */
+  renderNow(poses: Float64Array, sternum: { x: number; y: number; z: number }): void;
   /**
    * Pose the meshes, move camera and sun with the sternum, and render — but only when something
    * changed (`simChanged`, the camera moved, the canvas resized): a paused app draws nothing.
@@ -22,9 +25,9 @@ export interface SpiderScene {
   dispose(): void;
 }
 
-export function createSpiderScene(container: HTMLElement, bodies: readonly BodyVisual[]): SpiderScene {
-  const viewport = createViewport(container);
-  const stage = createStage(viewport.renderer);
+export function createSpiderScene(container: HTMLElement, bodies: readonly BodyVisual[], quality: Quality = QUALITIES.high): SpiderScene {
+  const viewport = createViewport(container, quality);
+  const stage = createStage(viewport.renderer, quality.shadows);
   const spider = createSpiderView(bodies);
   stage.scene.add(spider.group);
   const camera = createCameraRig(viewport.canvas);
@@ -45,6 +48,13 @@ export function createSpiderScene(container: HTMLElement, bodies: readonly BodyV
       stage.follow(sternum.x, 0, sternum.z);
       viewport.render(stage.scene, camera.camera);
       return true;
+    },
+    renderNow(poses, sternum) {
+      camera.update(sternum.x, sternum.y, sternum.z, 1);
+      spider.update(poses);
+      stage.follow(sternum.x, 0, sternum.z);
+      viewport.render(stage.scene, camera.camera);
+      dirty = true;
     },
     jumpTo(sternum) {
       camera.jumpTo(sternum.x, sternum.y, sternum.z);

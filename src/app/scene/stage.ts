@@ -19,7 +19,7 @@ export interface Stage {
   dispose(): void;
 }
 
-export function createStage(renderer: THREE.WebGLRenderer): Stage {
+export function createStage(renderer: THREE.WebGLRenderer, shadows = true): Stage {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(SKY);
   scene.fog = new THREE.Fog(SKY, 30, 90);
@@ -28,7 +28,7 @@ export function createStage(renderer: THREE.WebGLRenderer): Stage {
   scene.add(hemi);
 
   const sun = new THREE.DirectionalLight(0xfff3e0, 2.4);
-  sun.castShadow = true;
+  sun.castShadow = shadows;
   sun.shadow.mapSize.set(2048, 2048);
   const cam = sun.shadow.camera;
   cam.left = -SHADOW_HALF;

@@ -3,8 +3,7 @@
  * 4K laptop does not render four times the pixels it needs) and resizing with its container.
  */
 import * as THREE from 'three';
-
-const MAX_PIXEL_RATIO = 2;
+import { QUALITIES, type Quality } from '../quality';
 
 export interface Viewport {
   readonly renderer: THREE.WebGLRenderer;
@@ -15,11 +14,12 @@ export interface Viewport {
   dispose(): void;
 }
 
-export function createViewport(container: HTMLElement): Viewport {
+export function createViewport(container: HTMLElement, quality: Quality = QUALITIES.high): Viewport {
+  const MAX_PIXEL_RATIO = quality.maxPixelRatio;
   // preserveDrawingBuffer lets tests and "save image" read the canvas after a frame.
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: quality.antialias, preserveDrawingBuffer: true });
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
-  renderer.shadowMap.enabled = true;
+  renderer.shadowMap.enabled = quality.shadows;
   renderer.shadowMap.type = THREE.PCFShadowMap;
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   renderer.toneMapping = THREE.ACESFilmicToneMapping;

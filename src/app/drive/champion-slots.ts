@@ -1,0 +1,88 @@
+/**
+ * The drive mode's two slots, stand and walk, and what fills them: a genome (a bundled champion or
+ * one the user loaded) decoded into a network controller, or — while no genome is there — a
+ * scripted stand-in (rest pose for stand, sine gait for walk), marked as such so the HUD can say so.
+ */
+import type { Controller } from '../../core/controller';
+import type { GenomeFile } from '../../core/genome-io/genome-file';
+import { parseGenomeFile } from '../../core/genome-io/genome-file';
+import { controllerFromGenome } from '../../core/hyperneat/network-controller';
+import { connectionCount } from '../../core/network/network-data';
+import { SubstrateDecoder } from '../../core/hyperneat/decode';
+import type { JointRanges } from '../../sim/actuators';
+import { RestPoseController } from '../../sim/gaits/rest-pose';
+import { DEFAULT_SENSOR_SETTINGS, type SensorSettings } from '../../sim/sensors';
+import { SineGaitController } from '../../sim/gaits/sine-gait';
+
+export type SlotName = 'stand' | 'walk';
+export const SLOT_NAMES: readonly SlotName[] = ['stand', 'walk'];
+
+/** Where a slot's controller came from. */
+export type SlotOrigin = 'bundled' | 'loaded' | 'scripted';
+
+export interface SlotFill {
+  origin: SlotOrigin;
+  /** Short label for the HUD ("bundled walk champion", "sine gait (stand-in)", a file name). */
+  label: string;
+  /** The genome file, when the slot holds a genome. */
+  file: GenomeFile | null;
+  /** Substrate connections of the decoded network (0 for a scripted stand-in). */
+  connections: number;
+  /** The sensor settings it was evolved with, when not the defaults (the genome file's `sensors`). */
+  sensors?: SensorSettings;
+  /** Builds the controller for a spider (a fresh one per reset: networks hold state). */
+  make(joints: JointRanges): Controller;
+}
+
+export function scriptedFill(slot: SlotName): SlotFill {
+  return slot === 'walk'
+    ? { origin: 'scripted', label: 'sine gait (stand-in)', file: null, connections: 0, make: (j) => new SineGaitController(j) }
+    : { origin: 'scripted', label: 'rest pose (stand-in)', file: null, connections: 0, make: (j) => new RestPoseController(j) };
+}
+
+/** A slot filled by a genome file: decoded once; each `make` gets its own network (its own state). */
+export function genomeFill(file: GenomeFile, origin: Exclude<SlotOrigin, 'scripted'>, label: string): SlotFill {
+  const decoder = new SubstrateDecoder(file.substrate);
+  const network = decoder.decode(file.genome);
+  return {
+    origin,
+    label,
+    file,
+    connections: connectionCount(network),
+    ...(file.sensors ? { sensors: { ...DEFAULT_SENSOR_SETTINGS, ...file.sensors } } : {}),
+    make: () => controllerFromGenome(file.genome, decoder, file.controller),
+  };
+}
+
+export interface BundledChampions {
+  fills: Record<SlotName, SlotFill>;
+  /** One line per slot that fell back to a stand-in, saying why (shown on screen). */
+  notes: string[];
+}
+
+/**
+ * Fetches public/genomes/<slot>.json for both slots. A missing or invalid file is not an error
+ * of the app: that slot gets its scripted stand-in and a note.
+ */
+export async function loadBundledChampions(baseUrl: string, fetcher: typeof fetch = fetch): Promise<BundledChampions> {
+  const fills = {} as Record<SlotName, SlotFill>;
+  const notes: string[] = [];
+  await Promise.all(
+    SLOT_NAMES.map(async (slot) => {
+      const url = `${baseUrl}genomes/${slot}.json`;
+      try {
+        const res = await fetcher(url, { cache: 'no-cache' });
+        if (!res.ok) throw new Error(`HTTP ${res.status}`);
+        const text = await res.text();
+        // A static host that answers every path with the page (SPA fallback) is a missing file too.
+        if (!text.trimStart().startsWith('{')) throw new Error('not found');
+        const file = parseGenomeFile(text, `genomes/${slot}.json`);
+        fills[slot] = genomeFill(file, 'bundled', `bundled ${slot} champion`);
+      } catch (e) {
+        fills[slot] = scriptedFill(slot);
+        notes.push(`No bundled ${slot} champion (${(e as Error).message.split('\n')[0]}): using the ${fills[slot].label}.`);
+      }
+    }),
+  );
+  return { fills, notes };
+}

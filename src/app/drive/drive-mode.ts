@@ -1,0 +1,85 @@
+/**
+ * Drive mode put together: the session with the stand and walk slots, the keys, the HUD, and
+ * putting the selected genome into a slot. Keys act through AppCore, like the panel and the hook.
+ */
+import type { AppCore } from '../app-core';
+import type { CurrentGenome } from '../genome/current-genome';
+import { genomeFill, SLOT_NAMES, type BundledChampions, type SlotName } from './champion-slots';
+import { bindDriveKeys, type DriveAction } from './drive-keys';
+import { createDriveHud, type DriveHud } from './drive-hud';
+import { DriveSession } from './drive-session';
+
+export const TURN_MESSAGE = 'Turning controllers do not exist yet: only walk (↑) and stand (↓) for now.';
+
+export interface DriveMode {
+  readonly session: DriveSession;
+  readonly hud: DriveHud;
+  /** Drive mode on or off (keys and HUD). */
+  setActive(on: boolean): void;
+  /** Per frame, with the speed read-out. */
+  update(speed: number, wallDt: number): void;
+  /** Puts the selected genome into a slot; returns what happened (for the message line). */
+  assignSelected(slot: SlotName): string;
+  /** The last action's message (turning, assignment), for the test hook. */
+  readonly message: string | null;
+  readonly notes: readonly string[];
+}
+
+export function createDriveMode(parent: HTMLElement, core: AppCore, champions: BundledChampions, genome: CurrentGenome): DriveMode {
+  const session = new DriveSession(champions.fills, 'stand');
+  let message: string | null = null;
+  const say = (text: string): void => {
+    message = text;
+    hud.flash(text);
+  };
+  const assignSelected = (slot: SlotName): string => {
+    const g = genome.value;
+    if (!g) {
+      say('No genome is loaded: load one (file, drop, share link) or take an evolution champion first.');
+      return message!;
+    }
+    session.assign(slot, genomeFill(g.file, 'loaded', g.source));
+    say(`${g.source} now drives the ${slot} slot.`);
+    return message!;
+  };
+  const hud = createDriveHud(parent, (slot) => assignSelected(slot));
+  hud.setNotes(champions.notes);
+  genome.onChange((g) => hud.setAssignable(g ? g.source : null));
+
+  const act = (action: DriveAction): void => {
+    if (core.current !== session) return;
+    switch (action) {
+      case 'walk':
+      case 'stand':
+        core.setController(action);
+        break;
+      case 'reset':
+        core.reset();
+        break;
+      case 'turn-left':
+      case 'turn-right':
+        say(TURN_MESSAGE);
+        break;
+    }
+  };
+  const keys = bindDriveKeys(act);
+
+  return {
+    session,
+    hud,
+    setActive(on) {
+      keys.setEnabled(on);
+      hud.show(on);
+    },
+    update(speed, wallDt) {
+      hud.update(session, speed, wallDt);
+    },
+    assignSelected,
+    get message() {
+      return message;
+    },
+    notes: champions.notes,
+  };
+}
+
+export { SLOT_NAMES };

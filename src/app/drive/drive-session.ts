@@ -1,0 +1,170 @@
+/**
+ * Drive mode's simulation: one open-ended live Episode whose controller the driver switches
+ * between the stand and walk slots. A switch keeps the body where it is (same spider, same clock)
+ * and starts the incoming controller from a clean state; the switch log feeds the HUD's speed chart
+ * marks. Reset builds a fresh spider with the active slot's controller. The switching itself is
+ * src/control's ControllerSwitcher (the same strategy the switching experiments measure).
+ */
+import type { Controller } from '../../core/controller';
+import { SensorAdapter } from '../../control/sensor-adapter';
+import { ControllerSwitcher, type IncomingState } from '../../control/switcher';
+import { Episode } from '../../sim/episode';
+import { createSpider, type SpiderPhysics } from '../../sim/physics/spider';
+import type { Vec3Out } from '../../sim/spider-api';
+import type { SimSession } from '../session';
+import { SLOT_NAMES, type SlotFill, type SlotName } from './champion-slots';
+
+/** Fixed: a reset replays the same run. */
+const DRIVE_SEED = 1;
+/** Stands in until the switcher is wired to the episode (it never acts: preparation comes first). */
+const IDLE: Controller = { reset() {}, act(_i, _t, out) { out.fill(0); } };
+
+export interface SwitchMark {
+  /** Simulated seconds at the switch. */
+  time: number;
+  slot: SlotName;
+}
+
+function isSlot(name: string): name is SlotName {
+  return (SLOT_NAMES as readonly string[]).includes(name);
+}
+
+export class DriveSession implements SimSession {
+  readonly controllerNames: readonly string[] = SLOT_NAMES;
+  private readonly fills: Record<SlotName, SlotFill>;
+  private active: SlotName;
+  private episode!: Episode;
+  private spider!: SpiderPhysics;
+  private controllers!: Record<SlotName, Controller>;
+  private switcher!: ControllerSwitcher<SlotName>;
+  private incomingState: IncomingState;
+  private failure: string | null = null;
+  private readonly start: Vec3Out = { x: 0, y: 0, z: 0 };
+  private readonly scratch: Vec3Out = { x: 0, y: 0, z: 0 };
+  private readonly marks: SwitchMark[] = [];
+  /** Bumped on every switch, assignment and reset, so views know to redraw. */
+  revision = 0;
+
+  constructor(fills: Record<SlotName, SlotFill>, initial: SlotName = 'stand', incoming: IncomingState = 'reset') {
+    this.fills = { ...fills };
+    this.active = initial;
+    this.incomingState = incoming;
+    this.build();
+  }
+
+  get controlDt(): number {
+    return this.episode.dt;
+  }
+  get time(): number {
+    return this.spider.time;
+  }
+  get controllerName(): string {
+    return this.active;
+  }
+  get bodyCount(): number {
+    return this.spider.bodyCount;
+  }
+  get phase(): string {
+    return this.episode.phase;
+  }
+  get morphology(): SpiderPhysics['morphology'] {
+    return this.spider.morphology;
+  }
+  /** What fills each slot now. */
+  fill(slot: SlotName): SlotFill {
+    return this.fills[slot];
+  }
+  /** Switches since the last reset, oldest first. */
+  get switches(): readonly SwitchMark[] {
+    return this.marks;
+  }
+  /** The controller moving the spider now (the substrate view reads its network). */
+  get activeController(): Controller {
+    return this.switcher.activeController;
+  }
+  /** What the incoming controller's recurrent state does at a switch: 'reset' or 'carry'. */
+  get incoming(): IncomingState {
+    return this.incomingState;
+  }
+  set incoming(mode: IncomingState) {
+    if (mode === this.incomingState) return;
+    this.incomingState = mode;
+    this.rewire();
+  }
+  /** The episode's last sensor inputs and controller outputs (for live activations). */
+  get io(): { inputs: Float64Array; outputs: Float64Array } {
+    return { inputs: this.episode.inputs, outputs: this.episode.outputs };
+  }
+
+  /** Horizontal distance from where the spider stood after the reset. */
+  distance(): number {
+    this.spider.sternumPosition(this.scratch);
+    return Math.hypot(this.scratch.x - this.start.x, this.scratch.z - this.start.z);
+  }
+
+  step(): void {
+    if (this.failure !== null) return;
+    if (!this.episode.step()) {
+      const r = this.episode.result();
+      this.failure = `${r.end}${r.reason ? `: ${r.reason}` : ''}`;
+    }
+  }
+  readBodyPoses(out: Float64Array): void {
+    this.spider.readBodyPoses(out);
+  }
+  sternumPosition(out: Vec3Out): Vec3Out {
+    return this.spider.sternumPosition(out);
+  }
+  health(): string | null {
+    return this.failure;
+  }
+
+  /** Switch slot; the body keeps its state (see `incoming` for the network's). No-op if active. */
+  setController(name: string): void {
+    if (!isSlot(name)) throw new Error(`unknown drive slot '${name}'; known: ${SLOT_NAMES.join(', ')}`);
+    if (!this.switcher.switchTo(name)) return;
+    this.active = name;
+    this.marks.push({ time: this.time, slot: name });
+    this.revision++;
+  }
+
+  /** Puts another controller into a slot (takes over at once if that slot is active). */
+  assign(slot: SlotName, fill: SlotFill): void {
+    this.fills[slot] = fill;
+    this.controllers[slot] = this.controllerFor(fill);
+    this.rewire();
+    this.revision++;
+  }
+
+  reset(): void {
+    this.build();
+  }
+
+  private build(): void {
+    const spider = createSpider({});
+    this.spider = spider;
+    this.episode = new Episode(IDLE, { task: 'walk' }, DRIVE_SEED, {
+      seconds: Infinity,
+      ignoreTaskStop: true,
+      spiderFactory: () => spider,
+    });
+    this.controllers = { stand: this.controllerFor(this.fills.stand), walk: this.controllerFor(this.fills.walk) };
+    this.rewire();
+    spider.sternumPosition(this.start);
+    this.failure = null;
+    this.marks.length = 0;
+    this.revision++;
+  }
+
+  /** A slot's controller for this spider, seeing the sensors it was evolved with. */
+  private controllerFor(fill: SlotFill): Controller {
+    const c = fill.make(this.spider);
+    return fill.sensors ? new SensorAdapter(c, fill.sensors, this.episode) : c;
+  }
+
+  /** A new switcher over the current controllers, same active slot, the body untouched. */
+  private rewire(): void {
+    this.switcher = new ControllerSwitcher(this.controllers, this.active, { incoming: this.incomingState });
+    this.episode.setController(this.switcher, false);
+  }
+}

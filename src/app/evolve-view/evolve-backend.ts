@@ -1,0 +1,52 @@
+/**
+ * What the evolve view needs from an evolution run in the browser, whatever runs it: start,
+ * pause, resume, reset, restore from an autosave, and events per generation. The implementation
+ * (run-driver.ts) sits over src/evolution's EvolutionRun and a Web Worker pool.
+ */
+import type { Champion, GenerationRecord } from '../../evolution/evolution-run';
+import type { Checkpoint } from '../../evolution/checkpoint';
+import type { RunSettings } from '../../evolution/run-settings';
+
+export interface EvolveRequest {
+  task: 'stand' | 'walk';
+  population: number;
+  /** Generations to evaluate in all. */
+  generations: number;
+  seed: number;
+  workers: number;
+  /** Scored seconds per episode. */
+  seconds: number;
+}
+
+export type EvolveStatus = 'idle' | 'running' | 'paused' | 'done' | 'error';
+
+export interface GenerationEvent {
+  record: GenerationRecord;
+  history: readonly GenerationRecord[];
+  champion: Champion | null;
+  /** The champion as a genome file, byte for byte what `cli train` writes for the same settings. */
+  championText: string | null;
+  settings: RunSettings;
+  /** The run between generations, to autosave. */
+  checkpoint: Checkpoint;
+  /** Generations evaluated so far, and the target. */
+  generation: number;
+  target: number;
+}
+
+export interface EvolveEvents {
+  status(status: EvolveStatus, error?: string): void;
+  progress(done: number, total: number): void;
+  generation(event: GenerationEvent): void;
+}
+
+export interface EvolveBackend {
+  readonly status: EvolveStatus;
+  readonly request: EvolveRequest | null;
+  start(request: EvolveRequest): Promise<void>;
+  pause(): Promise<void>;
+  resume(): Promise<void>;
+  reset(): Promise<void>;
+  /** Continues a saved run from its checkpoint (the request says how many generations in all). */
+  restore(checkpointText: string, request: EvolveRequest): Promise<void>;
+}

@@ -1,0 +1,194 @@
+/**
+ * The evolve view's form and buttons: task, population, generations, seed, workers, episode
+ * seconds; start, pause, resume, reset; the progress bar of the generation under evaluation, a
+ * status line, the resume offer after a reload, and the replay's label and speed. Plain DOM; it
+ * reports what the user asked for and shows what it is told.
+ */
+import { SPEED_MAX, SPEED_MIN } from '../sim-loop';
+
+export interface EvolveForm {
+  task: 'stand' | 'walk';
+  population: number;
+  generations: number;
+  seed: number;
+  workers: number;
+  seconds: number;
+}
+
+export type EvolveButton = 'start' | 'pause' | 'resume' | 'reset' | 'resume-saved' | 'dismiss-saved';
+
+export interface EvolveControls {
+  readonly element: HTMLElement;
+  read(): EvolveForm;
+  write(form: Partial<EvolveForm>): void;
+  setProgress(done: number, total: number): void;
+  setStatus(text: string, isError?: boolean): void;
+  /** Which buttons apply now. */
+  setRunning(status: string): void;
+  setReplayLabel(text: string): void;
+  /** Shows (generation) or hides (null) the offer to resume a saved run. */
+  offerResume(generation: number | null, detail?: string): void;
+  /** A row where the plots go, and one for the export buttons. */
+  readonly plotSlot: HTMLElement;
+  readonly exportSlot: HTMLElement;
+}
+
+const SPEEDS = [0.25, 0.5, 1, 2, 4, 8].filter((s) => s >= SPEED_MIN && s <= SPEED_MAX);
+
+function field(label: string, input: HTMLInputElement | HTMLSelectElement): HTMLLabelElement {
+  const l = document.createElement('label');
+  l.append(label, input);
+  return l;
+}
+
+function numberInput(id: string, value: number, min: number, max: number): HTMLInputElement {
+  const i = document.createElement('input');
+  i.type = 'number';
+  i.id = id;
+  i.value = String(value);
+  i.min = String(min);
+  i.max = String(max);
+  i.step = id === 'evolve-seconds' ? '0.5' : '1';
+  return i;
+}
+
+export function createEvolveControls(
+  parent: HTMLElement,
+  defaults: EvolveForm,
+  onButton: (b: EvolveButton) => void,
+  onReplaySpeed: (s: number) => void,
+): EvolveControls {
+  const root = document.createElement('section');
+  root.id = 'evolve-panel';
+  root.className = 'side-panel';
+  const title = document.createElement('h2');
+  title.textContent = 'Evolve';
+
+  const task = document.createElement('select');
+  task.id = 'evolve-task';
+  for (const t of ['walk', 'stand']) task.add(new Option(t, t));
+  const population = numberInput('evolve-population', defaults.population, 2, 1000);
+  const generations = numberInput('evolve-generations', defaults.generations, 1, 10000);
+  const seed = numberInput('evolve-seed', defaults.seed, 0, 2 ** 31);
+  const workers = numberInput('evolve-workers', defaults.workers, 1, 64);
+  const seconds = numberInput('evolve-seconds', defaults.seconds, 0.5, 60);
+  const form = document.createElement('div');
+  form.className = 'form-grid';
+  form.append(
+    field('task', task),
+    field('population', population),
+    field('generations', generations),
+    field('seed', seed),
+    field('workers', workers),
+    field('episode s', seconds),
+  );
+
+  const buttons = new Map<EvolveButton, HTMLButtonElement>();
+  const row = document.createElement('div');
+  row.className = 'button-row';
+  for (const [b, label] of [
+    ['start', '▶ Start'],
+    ['pause', '❚❚ Pause'],
+    ['resume', '▶ Resume'],
+    ['reset', '↺ Reset'],
+  ] as const) {
+    const el = document.createElement('button');
+    el.type = 'button';
+    el.id = `evolve-${b}`;
+    el.textContent = label;
+    el.addEventListener('click', () => onButton(b));
+    buttons.set(b, el);
+    row.append(el);
+  }
+
+  const offer = document.createElement('div');
+  offer.id = 'resume-offer';
+  offer.hidden = true;
+  const offerText = document.createElement('span');
+  const offerYes = document.createElement('button');
+  offerYes.type = 'button';
+  offerYes.id = 'resume-saved';
+  offerYes.textContent = 'Resume';
+  offerYes.addEventListener('click', () => onButton('resume-saved'));
+  const offerNo = document.createElement('button');
+  offerNo.type = 'button';
+  offerNo.id = 'dismiss-saved';
+  offerNo.textContent = 'Discard';
+  offerNo.addEventListener('click', () => onButton('dismiss-saved'));
+  offer.append(offerText, offerYes, offerNo);
+
+  const progress = document.createElement('progress');
+  progress.id = 'evolve-progress';
+  progress.max = 1;
+  progress.value = 0;
+  const status = document.createElement('p');
+  status.id = 'evolve-status';
+  status.setAttribute('role', 'status');
+  status.textContent = 'Choose settings and press Start.';
+
+  const replay = document.createElement('div');
+  replay.className = 'replay-row';
+  const replayLabel = document.createElement('span');
+  replayLabel.id = 'replay-label';
+  replayLabel.textContent = 'replay: no champion yet';
+  const speed = document.createElement('select');
+  speed.id = 'replay-speed';
+  for (const s of SPEEDS) speed.add(new Option(`${s}×`, String(s), s === 1, s === 1));
+  speed.addEventListener('change', () => onReplaySpeed(Number(speed.value)));
+  replay.append(replayLabel, field(' speed', speed));
+
+  const plotSlot = document.createElement('div');
+  const exportSlot = document.createElement('div');
+  exportSlot.className = 'button-row';
+  root.append(title, offer, form, row, progress, status, replay, plotSlot, exportSlot);
+  parent.prepend(root);
+
+  const controls: EvolveControls = {
+    element: root,
+    plotSlot,
+    exportSlot,
+    read() {
+      return {
+        task: task.value === 'stand' ? 'stand' : 'walk',
+        population: Math.round(Number(population.value)),
+        generations: Math.round(Number(generations.value)),
+        seed: Math.round(Number(seed.value)),
+        workers: Math.round(Number(workers.value)),
+        seconds: Number(seconds.value),
+      };
+    },
+    write(f) {
+      if (f.task !== undefined) task.value = f.task;
+      if (f.population !== undefined) population.value = String(f.population);
+      if (f.generations !== undefined) generations.value = String(f.generations);
+      if (f.seed !== undefined) seed.value = String(f.seed);
+      if (f.workers !== undefined) workers.value = String(f.workers);
+      if (f.seconds !== undefined) seconds.value = String(f.seconds);
+    },
+    setProgress(done, total) {
+      progress.max = Math.max(1, total);
+      progress.value = Math.min(done, total);
+    },
+    setStatus(text, isError = false) {
+      status.textContent = text;
+      status.classList.toggle('error', isError);
+    },
+    setRunning(s) {
+      const idle = s === 'idle' || s === 'done' || s === 'error';
+      buttons.get('start')!.disabled = !idle;
+      buttons.get('pause')!.disabled = s !== 'running';
+      buttons.get('resume')!.disabled = s !== 'paused';
+      buttons.get('reset')!.disabled = s === 'idle';
+      for (const el of [task, population, generations, seed, workers, seconds]) el.disabled = !idle;
+    },
+    setReplayLabel(text) {
+      replayLabel.textContent = text;
+    },
+    offerResume(generation, detail = '') {
+      offer.hidden = generation === null;
+      if (generation !== null) offerText.textContent = `A saved run is at generation ${generation}${detail}. `;
+    },
+  };
+  controls.setRunning('idle');
+  return controls;
+}

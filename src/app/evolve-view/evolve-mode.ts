@@ -1,0 +1,275 @@
+/**
+ * Evolve mode put together: the form and buttons, the run (RunDriver over Web Workers), the
+ * plots, the champion replay in the 3D view, autosave to IndexedDB each generation with an offer
+ * to resume after a reload, the genome views for the champion, and the picture exports.
+ */
+import type { AppCore } from '../app-core';
+import type { CurrentGenome } from '../genome/current-genome';
+import type { GenomePanel } from '../genome/genome-panel';
+import { shareLinkHere } from '../genome-io/browser-io';
+import { createGenomeViews } from '../genome/genome-views';
+import { parseGenomeFile } from '../../core/genome-io/genome-file';
+import { defaultBrowserPoolSize } from '../../evolution/browser-worker-endpoint';
+import type { GenerationRecord } from '../../evolution/evolution-run';
+import { createEvolutionPlots } from '../plots/evolution-plots';
+import { ChampionReplay } from '../replay/champion-replay';
+import { createSandboxSession } from '../sandbox-session';
+import type { SpiderScene } from '../scene/spider-scene';
+import type { SimSession } from '../session';
+import { RunStore } from '../storage/run-store';
+import type { SavedRun } from '../storage/saved-run';
+import type { EvolutionRequest, ExtraState } from '../test-hook';
+import type { EvolveRequest, EvolveStatus, GenerationEvent } from './evolve-backend';
+import { createEvolveControls, type EvolveButton } from './evolve-controls';
+import { createEvolveExports } from './evolve-exports';
+import { RunDriver } from './run-driver';
+
+export interface EvolveModeDeps {
+  core: AppCore;
+  genome: CurrentGenome;
+  genomePanel: GenomePanel;
+  scene: SpiderScene;
+  /** The mode's session changed (first champion): the app shows it if evolve mode is on. */
+  onSession(): void;
+}
+
+export interface EvolveMode {
+  readonly session: SimSession;
+  setActive(on: boolean): void;
+  update(wallDt: number): void;
+  start(request: EvolutionRequest): Promise<void>;
+  action(a: 'pause' | 'resume' | 'reset' | 'resume-saved' | 'dismiss-saved'): Promise<void>;
+  state(): Pick<ExtraState, 'generation' | 'bestFitness' | 'evolution'>;
+  championFile(): string | null;
+  shareLink(): string | null;
+  shownConnections(): string | null;
+}
+
+/** Substrate activations redraw at most this often (wall seconds): it is a full canvas redraw. */
+const ACTIVATION_PERIOD = 1 / 15;
+
+export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): EvolveMode {
+  const { core, genome, genomePanel, scene } = deps;
+  const idle = createSandboxSession({ controller: 'rest' }).session;
+  let replay: ChampionReplay | null = null;
+  let history: readonly GenerationRecord[] = [];
+  let championText: string | null = null;
+  let status: EvolveStatus = 'idle';
+  let error: string | null = null;
+  let progress = { done: 0, total: 0 };
+  let active = false;
+  let saved: SavedRun | null = null;
+  let store: RunStore | null = null;
+  let sinceActivations = 0;
+
+  const workersDefault = defaultBrowserPoolSize();
+  const controls = createEvolveControls(
+    parent,
+    { task: 'walk', population: 30, generations: 20, seed: 1, workers: workersDefault, seconds: 10 },
+    (b) => void action(b),
+    (s) => core.setSpeed(s),
+  );
+  const plots = createEvolutionPlots(controls.plotSlot);
+  const views = createGenomeViews(genomePanel.substrateSlot, genomePanel.cppnSlot, genome);
+
+  const describe = (): string => {
+    const req = driver.request;
+    const best = history.length > 0 ? Math.max(...history.map((r) => r.best)) : null;
+    const of = req ? ` of ${req.generations}` : '';
+    const bestText = best === null ? '' : ` · best fitness ${best.toFixed(3)}`;
+    if (status === 'error') return `Stopped: ${error}`;
+    if (status === 'idle') return history.length > 0 ? `Reset.` : 'Choose settings and press Start.';
+    const under = status === 'running' ? ` · evaluating generation ${history.length} (${progress.done}/${progress.total})` : '';
+    return `${status} · ${history.length}${of} generations done${bestText}${under}`;
+  };
+  const refreshStatus = (): void => {
+    controls.setStatus(describe(), status === 'error');
+    controls.setRunning(status);
+  };
+
+  const onGeneration = (e: GenerationEvent): void => {
+    history = e.history;
+    championText = e.championText;
+    plots.update(history);
+    if (e.champion) {
+      const c = e.champion;
+      const subject = {
+        genome: c.genome,
+        substrate: e.settings.substrate,
+        controller: e.settings.controller,
+        task: e.settings.task,
+        runSeed: e.settings.seed,
+        generation: c.generation,
+        fitness: c.fitness,
+        spider: e.settings.spider,
+        sensors: e.settings.sensors,
+        perturbation: e.settings.evaluation.perturbation,
+      };
+      const same = replay && replay.current.genome.id === c.genome.id && replay.current.generation === c.generation;
+      if (!replay) {
+        replay = new ChampionReplay(subject);
+        deps.onSession();
+      } else if (!same) {
+        replay.replace(subject);
+        if (core.current === replay) core.reset(); // the clock restarts with the new champion
+      }
+      if (!same && e.championText) {
+        genome.set(parseGenomeFile(e.championText, 'champion'), e.championText, `champion of generation ${c.generation}`);
+      }
+      controls.setReplayLabel(`replay: ${replay.label()}`);
+    }
+    if (store && driver.request) {
+      void store
+        .save({ generation: e.generation, checkpoint: e.checkpoint, log: e.history, settings: driver.request })
+        .catch((err: unknown) => genomePanel.say(`Autosave failed: ${(err as Error).message}`, true));
+    }
+    refreshStatus();
+  };
+
+  const driver = new RunDriver({
+    status(s, err) {
+      status = s;
+      error = err ?? null;
+      if (s !== 'running') progress = { done: 0, total: progress.total };
+      refreshStatus();
+    },
+    progress(done, total) {
+      progress = { done, total };
+      controls.setProgress(done, total);
+    },
+    generation: onGeneration,
+  });
+
+  const clear = (): void => {
+    history = [];
+    championText = null;
+    progress = { done: 0, total: 0 };
+    controls.setProgress(0, 1);
+    plots.update([]);
+  };
+
+  const start = async (request: EvolveRequest): Promise<void> => {
+    clear();
+    controls.write(request);
+    saved = null;
+    controls.offerResume(null);
+    await store?.clear();
+    await driver.start(request);
+  };
+
+  const action = async (b: EvolveButton): Promise<void> => {
+    try {
+      switch (b) {
+        case 'start':
+          return await start(controls.read());
+        case 'pause':
+          return await driver.pause();
+        case 'resume':
+          return await driver.resume();
+        case 'reset':
+          await driver.reset();
+          clear();
+          await store?.clear();
+          return refreshStatus();
+        case 'resume-saved': {
+          if (!saved) return;
+          const s = saved;
+          const request = s.settings as EvolveRequest;
+          saved = null;
+          controls.offerResume(null);
+          clear();
+          controls.write(request);
+          history = s.log;
+          plots.update(history);
+          await driver.restore(JSON.stringify(s.checkpoint), request);
+          return;
+        }
+        case 'dismiss-saved':
+          saved = null;
+          controls.offerResume(null);
+          await store?.clear();
+          return;
+      }
+    } catch (e) {
+      status = 'error';
+      error = (e as Error).message;
+      refreshStatus();
+    }
+  };
+
+  createEvolveExports(controls.exportSlot, {
+    core,
+    scene,
+    replay: () => replay,
+    championText: () => championText,
+    history: () => history,
+    plots,
+    say: (text, isError) => genomePanel.say(text, isError),
+  });
+
+  // The autosave: open the store, and offer to resume a run saved before the reload.
+  void RunStore.open()
+    .then(async (s) => {
+      store = s;
+      try {
+        saved = await s.load();
+      } catch (e) {
+        genomePanel.say((e as Error).message, true);
+      }
+      if (saved && status === 'idle') {
+        const req = saved.settings as Partial<EvolveRequest>;
+        controls.offerResume(saved.generation, req.task ? ` (${req.task}, population ${req.population}, seed ${req.seed})` : '');
+      } else saved = null;
+    })
+    .catch((e: unknown) => genomePanel.say(`No autosave: ${(e as Error).message}`, true));
+
+  return {
+    get session(): SimSession {
+      return replay ?? idle;
+    },
+    setActive(on) {
+      active = on;
+      controls.element.hidden = !on;
+      if (on) scene.camera.follow = true;
+    },
+    update(wallDt) {
+      if (!active) return;
+      sinceActivations += wallDt;
+      if (sinceActivations < ACTIVATION_PERIOD) return;
+      sinceActivations = 0;
+      const g = genome.value;
+      const running = replay && core.current === replay && g && replay.current.genome.id === g.file.genome.id;
+      views.setActivations(running ? replay!.controller.network.values : null);
+      if (replay) controls.setReplayLabel(`replay: ${replay.label()} · t = ${replay.time.toFixed(1)} s`);
+    },
+    start: (r) =>
+      start({
+        task: r.task,
+        population: r.population,
+        generations: r.generations,
+        seed: r.seed,
+        workers: r.workers ?? workersDefault,
+        seconds: r.seconds ?? controls.read().seconds,
+      }),
+    action: (a) => action(a),
+    state() {
+      const best = history.length > 0 ? Math.max(...history.map((r) => r.best)) : null;
+      return {
+        generation: status === 'idle' && history.length === 0 ? null : history.length,
+        bestFitness: best,
+        evolution: {
+          status,
+          task: driver.request?.task ?? null,
+          progress: { ...progress },
+          plotPoints: { ...plots.points },
+          replay: replay ? { label: replay.label(), generation: replay.current.generation, time: replay.time } : null,
+          resumeOffer: saved ? { generation: saved.generation } : null,
+          error,
+        },
+      };
+    },
+    championFile: () => championText,
+    shareLink: () => (genome.value ? shareLinkHere(genome.value.text) : null),
+    shownConnections: () => views.shownConnections(),
+  };
+}

@@ -1,0 +1,101 @@
+import { describe, expect, it } from 'vitest';
+import { loadBundledChampions, scriptedFill, SLOT_NAMES } from '../../../src/app/drive/champion-slots';
+import { DriveSession } from '../../../src/app/drive/drive-session';
+import type { Controller } from '../../../src/core/controller';
+
+/** A slot whose controller counts how often it acted and was reset. */
+function countingFill(label: string) {
+  const stats = { acts: 0, resets: 0 };
+  return {
+    stats,
+    fill: {
+      origin: 'loaded' as const,
+      label,
+      file: null,
+      connections: 0,
+      make(): Controller {
+        return {
+          reset() {
+            stats.resets++;
+          },
+          act(_i: Float64Array, _t: number, out: Float64Array) {
+            stats.acts++;
+            out.fill(0);
+          },
+        };
+      },
+    },
+  };
+}
+
+describe('DriveSession', () => {
+  it('switches slots without touching the body, logs each switch, and resets to a fresh spider', () => {
+    const stand = countingFill('A');
+    const walk = countingFill('B');
+    const s = new DriveSession({ stand: stand.fill, walk: walk.fill }, 'stand');
+    expect(s.controllerName).toBe('stand');
+    for (let i = 0; i < 70; i++) s.step(); // 60 preparation steps, then 10 scored
+    expect(stand.stats.acts).toBe(10);
+    const before = s.sternumPosition({ x: 0, y: 0, z: 0 });
+    const t = s.time;
+    s.setController('walk');
+    expect(s.time).toBe(t);
+    expect(s.sternumPosition({ x: 0, y: 0, z: 0 })).toEqual(before);
+    expect(walk.stats.resets).toBeGreaterThan(0); // the incoming network starts clean
+    s.step();
+    expect(walk.stats.acts).toBe(1);
+    s.setController('walk'); // already active: not a switch
+    expect(s.switches).toEqual([{ time: t, slot: 'walk' }]);
+    expect(() => s.setController('fly')).toThrow(/unknown drive slot 'fly'/);
+    s.reset();
+    expect(s.time).toBe(0);
+    expect(s.switches).toEqual([]);
+    expect(s.controllerName).toBe('walk');
+    expect(s.health()).toBeNull();
+  });
+
+  it('assigning the active slot takes over at once', () => {
+    const a = countingFill('A');
+    const b = countingFill('B');
+    const s = new DriveSession({ stand: a.fill, walk: scriptedFill('walk') }, 'stand');
+    for (let i = 0; i < 61; i++) s.step();
+    const actsBefore = a.stats.acts;
+    s.assign('stand', b.fill);
+    s.step();
+    expect(a.stats.acts).toBe(actsBefore);
+    expect(b.stats.acts).toBe(1);
+    expect(s.fill('stand').label).toBe('B');
+  });
+
+  it('the scripted stand-ins: the sine gait walks forward and the rest pose stops it', () => {
+    const s = new DriveSession({ stand: scriptedFill('stand'), walk: scriptedFill('walk') }, 'stand');
+    for (let i = 0; i < 60; i++) s.step();
+    s.setController('walk');
+    for (let i = 0; i < 300; i++) s.step();
+    expect(s.distance()).toBeGreaterThan(1);
+    s.setController('stand');
+    for (let i = 0; i < 120; i++) s.step();
+    const p0 = s.sternumPosition({ x: 0, y: 0, z: 0 });
+    for (let i = 0; i < 30; i++) s.step();
+    const p1 = s.sternumPosition({ x: 0, y: 0, z: 0 });
+    expect(Math.hypot(p1.x - p0.x, p1.z - p0.z) / 0.5).toBeLessThan(0.1);
+  });
+});
+
+describe('loadBundledChampions', () => {
+  it('falls back to the scripted stand-ins, with a note each, when the files are missing or not genomes', async () => {
+    const fetcher = (async (url: string) =>
+      url.endsWith('stand.json') ? new Response('nope', { status: 404 }) : new Response('<!doctype html><html></html>', { status: 200 })) as unknown as typeof fetch;
+    const r = await loadBundledChampions('./', fetcher);
+    for (const slot of SLOT_NAMES) expect(r.fills[slot].origin).toBe('scripted');
+    expect(r.notes).toHaveLength(2);
+    expect(r.notes.join('\n')).toMatch(/HTTP 404/);
+  });
+
+  it('an invalid genome file is a fallback too, named in the note', async () => {
+    const fetcher = (async () => new Response('{"format":"spider-evolution/genome","version":1}', { status: 200 })) as unknown as typeof fetch;
+    const r = await loadBundledChampions('./', fetcher);
+    expect(r.fills.walk.origin).toBe('scripted');
+    expect(r.notes.find((n) => n.includes('walk'))).toMatch(/genomes\/walk\.json/);
+  });
+});

@@ -1,0 +1,82 @@
+/**
+ * Drive mode with real key presses: Arrow Up walks, Arrow Down stands, R resets, Left/Right say
+ * turning does not exist yet. Times are simulated seconds: between key presses the test pauses
+ * the clock and steps the simulation through the hook, so the trajectory does not depend on how
+ * fast this (loaded, software-rendered) machine draws frames.
+ *
+ * The walk and stand slots hold the bundled champions (public/genomes/*.json) when they exist,
+ * otherwise the scripted stand-ins (sine gait, rest pose); the test reports which and holds both
+ * to the same bar.
+ */
+import { expect, test } from '@playwright/test';
+import { expectNoErrors, openApp, state, watchErrors } from './helpers';
+
+test('Arrow Up walks ≥ 2 units along +z in 5 s; Arrow Down brings the speed below 0.1 within 2 s', async ({ page }, testInfo) => {
+  const errors = watchErrors(page);
+  await openApp(page, '/?quality=low');
+  const s = await state(page);
+  expect(s.mode).toBe('drive');
+  expect(s.controller).toBe('stand');
+  const slots = s.drive!.slots;
+  testInfo.annotations.push({ type: 'slots', description: `walk: ${slots.walk!.label}; stand: ${slots.stand!.label}` });
+
+  // The 1 s preparation and half a second of standing, then real key presses.
+  await page.evaluate(() => window.__spider!.step(90));
+  await page.locator('#stage canvas').click(); // focus the page, as a user would
+  await page.keyboard.press('ArrowUp');
+  const atWalk = await state(page);
+  expect(atWalk.controller).toBe('walk');
+  const walked = await page.evaluate(() => window.__spider!.step(300)); // 5 simulated seconds
+  const dz = walked.sternum.z - atWalk.sternum.z;
+  testInfo.annotations.push({ type: 'walk', description: `dz ${dz.toFixed(2)} in ${(walked.simTime - atWalk.simTime).toFixed(2)} s` });
+  expect(dz).toBeGreaterThanOrEqual(2);
+  expect(walked.health).toBeNull();
+
+  await page.keyboard.press('ArrowDown');
+  const atStand = await state(page);
+  expect(atStand.controller).toBe('stand');
+  // Step by step: the first simulated time after the switch at which the speed read-out is < 0.1.
+  const stopped = await page.evaluate((t0) => {
+    const h = window.__spider!;
+    for (;;) {
+      const s = h.step(1);
+      if (s.speed < 0.1 || s.simTime - t0 > 4) return { after: s.simTime - t0, speed: s.speed };
+    }
+  }, atStand.simTime);
+  testInfo.annotations.push({ type: 'stop', description: `speed ${stopped.speed.toFixed(3)} after ${stopped.after.toFixed(2)} s` });
+  expect(stopped.speed).toBeLessThan(0.1);
+  expect(stopped.after).toBeLessThanOrEqual(2);
+
+  const end = await state(page);
+  expect(end.drive!.switches).toBe(2);
+  await expect(page.locator('#hud-controller')).toContainText('stand');
+  expectNoErrors(errors);
+});
+
+test('the HUD shows the keys; Left/Right say turning does not exist yet; Space stands; R resets', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openApp(page, '/?quality=low');
+  await expect(page.locator('#drive-hud')).toBeVisible();
+  await expect(page.locator('.hud-legend')).toContainText('walk');
+  await expect(page.locator('.hud-legend')).toContainText('reset');
+  await page.evaluate(() => window.__spider!.step(70));
+  await page.evaluate(() => window.__spider!.play());
+
+  await page.keyboard.press('ArrowLeft');
+  await expect(page.locator('#hud-flash')).toContainText('Turning controllers do not exist yet');
+  expect((await state(page)).controller).toBe('stand');
+
+  await page.keyboard.press('ArrowUp');
+  expect((await state(page)).controller).toBe('walk');
+  await page.keyboard.press(' ');
+  expect((await state(page)).controller).toBe('stand');
+
+  const before = (await state(page)).simTime;
+  expect(before).toBeGreaterThan(1);
+  await page.keyboard.press('r');
+  const after = await state(page);
+  expect(after.simTime).toBeLessThan(before);
+  expect(after.drive!.switches).toBe(0);
+  await expect(page.locator('#hud-speed')).toContainText('/s');
+  expectNoErrors(errors);
+});
