@@ -1,5 +1,6 @@
 /**
  * The episode: a fresh spider, the unscored preparation (every joint servoed to its rest angle),
+ * optionally a seeded start-pose perturbation and a lead-in (another controller drives, unscored),
  * then the scored phase at fixed control steps:
  *
  *   sensors → controller.act → actuators → spider.setTargets → spider.stepControl → task.step
@@ -12,8 +13,9 @@
  */
 import { LEG_COUNT, SLOT_COUNT } from '../core/layout/body-grid';
 import type { Controller } from '../core/controller';
-import { Rng } from '../core/rng/rng';
 import { outputsToTargets } from './actuators';
+import { leadInController, leadInSteps } from './episode/lead-in';
+import { drawPerturbation } from './episode/perturbation';
 import { SummaryTracker } from './episode/summary';
 import { TraceRecorder, type TraceRow } from './episode/trace';
 import { createSpider, type SpiderOptions } from './physics/spider';
@@ -24,6 +26,7 @@ import type { Task, TaskStepInfo } from './tasks/task';
 
 import { isVitalBodyName, type EpisodeEnd, type EpisodeOptions, type EpisodePhase, type EpisodeResult, type EpisodeSpider } from './episode/types';
 
+export type { LeadInOptions } from './episode/lead-in';
 export type { EpisodeSummary } from './episode/summary';
 export type { EpisodeTrace } from './episode/trace';
 export type { EpisodeEnd, EpisodeOptions, EpisodePhase, EpisodeResult, EpisodeSpider } from './episode/types';
@@ -58,6 +61,9 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   private readonly perturbSteps: number;
   private readonly scoredSteps: number;
   private readonly sensorSettings: SensorSettings;
+  private readonly leadIn: Controller | null;
+  private readonly leadInStepCount: number;
+  private readonly leadInSensors: SensorSettings;
   private readonly ignoreTaskStop: boolean;
   /** Bound to this episode, so that Episode<S> stays covariant in S (assignable to Episode). */
   private readonly earlyStop: (() => string | null) | null;
@@ -71,6 +77,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   private readonly q: QuatOut = { x: 0, y: 0, z: 0, w: 1 };
   private readonly p: Vec3Out = { x: 0, y: 0, z: 0 };
   private readonly v: Vec3Out = { x: 0, y: 0, z: 0 };
+  private readonly startPos: Vec3Out = { x: 0, y: 0, z: 0 };
   private readonly row: { -readonly [K in keyof TraceRow]: TraceRow[K] } = {
     position: this.p,
     quaternion: this.q,
@@ -105,7 +112,12 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     const pert = options.perturbation ?? null;
     if (pert && !(pert.jointAngle >= 0 && pert.seconds >= 0)) throw new Error('perturbation: jointAngle and seconds must be ≥ 0');
     this.perturbSteps = pert ? Math.round(pert.seconds / this.dt) : 0;
-    this.perturbTargets = pert ? this.drawPerturbation(pert.jointAngle) : null;
+    this.perturbTargets = pert ? drawPerturbation(this.seed, this.spider, pert.jointAngle) : null;
+
+    const lead = options.leadIn ?? null;
+    this.leadInStepCount = lead ? leadInSteps(lead.seconds, seed, this.dt) : 0;
+    this.leadIn = lead ? leadInController(lead, this.spider) : null;
+    this.leadInSensors = lead?.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...lead.sensors } : this.sensorSettings;
 
     const names = this.spider.bodyNames;
     this.vitalBody = Uint8Array.from(names, (n) => (isVitalBodyName(n) ? 1 : 0));
@@ -138,6 +150,10 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   get scoredTime(): number {
     return this.scored * this.dt;
   }
+  /** Unscored seconds the lead-in drives (0 without one). */
+  get leadInSeconds(): number {
+    return this.leadInStepCount * this.dt;
+  }
 
   /** Swaps the controller (switching); `reset` clears the incoming controller's state first. */
   setController(controller: Controller, reset = true): void {
@@ -154,15 +170,19 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   step(): boolean {
     if (this.phaseNow === 'done') return false;
     if (this.phaseNow === 'scored') return this.scoredStep();
-    if (this.phaseNow === 'perturbation') this.spider.setTargets(this.perturbTargets!);
-    this.spider.stepControl();
-    const health = this.spider.health();
-    if (health !== null) {
-      this.finish('unhealthy', `${this.phaseNow}: ${health}`);
-      return false;
+    if (this.phaseNow === 'lead-in') {
+      if (!this.drive(this.leadIn!, this.phaseSteps * this.dt, this.leadInSensors, 'lead-in: ')) return false;
+    } else {
+      if (this.phaseNow === 'perturbation') this.spider.setTargets(this.perturbTargets!);
+      this.spider.stepControl();
+      const health = this.spider.health();
+      if (health !== null) {
+        this.finish('unhealthy', `${this.phaseNow}: ${health}`);
+        return false;
+      }
     }
     this.phaseSteps++;
-    const length = this.phaseNow === 'preparation' ? this.prepSteps : this.perturbSteps;
+    const length = this.phaseNow === 'preparation' ? this.prepSteps : this.phaseNow === 'perturbation' ? this.perturbSteps : this.leadInStepCount;
     if (this.phaseSteps >= length) this.enterNextPhase();
     return true;
   }
@@ -185,21 +205,12 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
       reason: this.reasonNow,
       steps: this.scored,
       nanOutputs: this.nanCount,
+      leadInSeconds: this.leadInSeconds,
+      start: { ...this.startPos },
       components: this.task.summary(),
       summary: this.summaryTracker.result(fitness),
       trace: this.trace ? this.trace.result() : null,
     };
-  }
-
-  private drawPerturbation(jointAngle: number): Float64Array {
-    const rng = new Rng(this.seed);
-    const s = this.spider;
-    const out = new Float64Array(ACTUATED_JOINT_COUNT);
-    for (let j = 0; j < ACTUATED_JOINT_COUNT; j++) {
-      const a = s.restAngles[j]! + rng.uniform(-jointAngle, jointAngle);
-      out[j] = Math.min(s.upperLimits[j]!, Math.max(s.lowerLimits[j]!, a));
-    }
-    return out;
   }
 
   private enterNextPhase(): void {
@@ -209,10 +220,21 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
       this.phaseNow = 'perturbation';
       if (this.perturbSteps > 0) return;
     }
+    if (this.phaseNow === 'perturbation' && this.leadInStepCount > 0) {
+      this.phaseNow = 'lead-in';
+      try {
+        this.leadIn!.reset();
+      } catch (e) {
+        this.finish('controller-error', `lead-in: reset: ${errorMessage(e)}`);
+      }
+      return;
+    }
     this.phaseNow = 'scored';
     this.spider.sternumPosition(this.p);
+    Object.assign(this.startPos, this.p);
     this.summaryTracker.begin(this.p);
-    this.task.begin(this.spider);
+    // After a lead-in the walk is measured from the takeover (without one: the thesis's world origin).
+    this.task.begin(this.spider, this.leadInStepCount > 0 ? this.p : undefined);
     try {
       this.controllerRef.reset();
     } catch (e) {
@@ -220,28 +242,39 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     }
   }
 
-  private scoredStep(): boolean {
+  /**
+   * One driven control step: sensors → controller → actuators → spider. False (the episode
+   * finished, the reason prefixed by `where`) when the controller threw or the body failed.
+   */
+  private drive(controller: Controller, t: number, sensors: SensorSettings, where: string): boolean {
     const s = this.spider;
-    const k = this.scored;
-    const t = k * this.dt;
     s.readAngles(this.angles);
     s.readFootContacts(this.contacts);
     s.sternumQuaternion(this.q);
-    writeSensorVector(this.inputs, this.angles, this.contacts, this.q, t, s.lowerLimits, s.upperLimits, this.sensorSettings, this.frame);
+    writeSensorVector(this.inputs, this.angles, this.contacts, this.q, t, s.lowerLimits, s.upperLimits, sensors, this.frame);
     try {
-      this.controllerRef.act(this.inputs, t, this.outputs);
+      controller.act(this.inputs, t, this.outputs);
     } catch (e) {
-      this.finish('controller-error', errorMessage(e));
+      this.finish('controller-error', where + errorMessage(e));
       return false;
     }
-    this.nanCount += outputsToTargets(this.outputs, s.lowerLimits, s.upperLimits, this.targets);
+    const nan = outputsToTargets(this.outputs, s.lowerLimits, s.upperLimits, this.targets);
+    if (where === '') this.nanCount += nan;
     s.setTargets(this.targets);
     s.stepControl();
     const health = s.health();
     if (health !== null) {
-      this.finish('unhealthy', health);
+      this.finish('unhealthy', where + health);
       return false;
     }
+    return true;
+  }
+
+  private scoredStep(): boolean {
+    const s = this.spider;
+    const k = this.scored;
+    // The controllers' clock runs on from the lead-in (see EpisodeOptions.leadIn).
+    if (!this.drive(this.controllerRef, this.leadInSeconds + k * this.dt, this.sensorSettings, '')) return false;
     this.scored = k + 1;
     const time = this.scored * this.dt;
     const info = this.info;

@@ -2,8 +2,9 @@
 import type { Episode } from '../episode';
 import type { SpiderOptions } from '../physics/spider';
 import type { SensorSettings, SternumFrame } from '../sensors';
-import type { SpiderSim } from '../spider-api';
+import type { SpiderSim, Vec3Out } from '../spider-api';
 import type { TaskSettings } from '../tasks/registry';
+import type { LeadInOptions } from './lead-in';
 import type { EpisodeSummary } from './summary';
 import type { EpisodeTrace } from './trace';
 
@@ -30,6 +31,16 @@ export interface EpisodeOptions<S extends EpisodeSpider = EpisodeSpider> {
    * radians (clamped to its range), drawn from the episode's seed.
    */
   perturbation?: { jointAngle: number; seconds: number } | null;
+  /**
+   * Lead-in (switch robustness): after the preparation and any perturbation, another controller
+   * drives the spider for some unscored seconds; then the episode's controller takes over (reset,
+   * as a drive-mode switch resets it) and the scored phase begins. The summary and the walk task
+   * measure from where the lead-in left the sternum. The controllers' clock (the `time` argument
+   * and the sin/cos inputs) runs on across the takeover, from 0 when the lead-in begins: drive mode
+   * and the switching experiments keep the episode's clock at a switch, so the candidate learns to
+   * take over at any phase of it. Task time (lifespan, checks) counts scored seconds only.
+   */
+  leadIn?: LeadInOptions | null;
   /** Scored seconds, overriding the task's (Infinity for a live session). */
   seconds?: number;
   /** Keep going when the task says stop (a live session); the end reason stays 'completed'. */
@@ -68,13 +79,17 @@ export interface EpisodeResult {
   readonly steps: number;
   /** Joint outputs that were NaN (treated as 0), summed over the episode. */
   readonly nanOutputs: number;
+  /** Unscored seconds the lead-in controller drove (0 without a lead-in). */
+  readonly leadInSeconds: number;
+  /** The sternum's position when the scored phase began (after the preparation, perturbation, lead-in). */
+  readonly start: Readonly<Vec3Out>;
   /** The task's fitness components. */
   readonly components: Record<string, number>;
   readonly summary: EpisodeSummary;
   readonly trace: EpisodeTrace | null;
 }
 
-export type EpisodePhase = 'preparation' | 'perturbation' | 'scored' | 'done';
+export type EpisodePhase = 'preparation' | 'perturbation' | 'lead-in' | 'scored' | 'done';
 
 /** Vital parts (the thesis): abdomen, sternum, head, hip, neck, every trochanter, femur, patella. */
 export function isVitalBodyName(name: string): boolean {

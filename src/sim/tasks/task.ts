@@ -6,7 +6,7 @@
  * Tasks never step the physics and never touch the controller; the episode runner does that.
  */
 import type { z } from 'zod';
-import type { SpiderSim } from '../spider-api';
+import type { SpiderSim, Vec3Out } from '../spider-api';
 
 /** Settings every task has. Plain JSON-able data; a task's own settings extend this. */
 export interface BaseTaskSettings {
@@ -51,8 +51,11 @@ export interface Task {
   readonly worstFitness: number;
   /** Why the task stopped the episode early ('vital-contact', 'hopeless', ...), or null. */
   readonly stopReason: string | null;
-  /** Called once at the start of the scored phase (after preparation). */
-  begin(spider: SpiderSim): void;
+  /**
+   * Called once at the start of the scored phase (after preparation). `origin`: where the sternum
+   * was handed over after a lead-in, for tasks that measure displacement; absent: a fresh spider.
+   */
+  begin(spider: SpiderSim, origin?: Readonly<Vec3Out>): void;
   /** Called after every scored control step; 'stop' ends the episode now. */
   step(spider: SpiderSim, info: TaskStepInfo): StepVerdict;
   /** The fitness of what has been seen so far (final once the episode ended). */

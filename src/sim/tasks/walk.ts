@@ -4,7 +4,8 @@
  *   max(max_z − max_|x|, 0) × vibration [× 1/(1 + vital part-seconds/29) when penalised]
  *
  * max_z is the furthest the sternum got along +z and max_|x| the furthest it got sideways, both
- * in world coordinates (the spider spawns at x = z = 0) and both starting from 0; vibration =
+ * in world coordinates (the spider spawns at x = z = 0) and both starting from 0 — after a lead-in,
+ * relative to where the sternum was handed over (`begin`'s origin); vibration =
  * 1 − (joints flipping direction more than 5 times a second)/40. Vital contact: 'end' stops the
  * episode (the earlier walkers), 'penalise' multiplies by 1/(1 + Σ dt·parts/29) (Walking07),
  * 'ignore' lets it go on (Walking08). Optional hopeless checks stop a walker early.
@@ -45,6 +46,8 @@ export class WalkTask implements Task {
   stopReason: string | null = null;
   private maxZ = 0;
   private maxAbsX = 0;
+  private x0 = 0;
+  private z0 = 0;
   private elapsed = 0;
   private nextCheck = 0;
   private readonly checks: readonly { atSeconds: number; minDistance: number }[];
@@ -56,9 +59,11 @@ export class WalkTask implements Task {
     this.checks = [...settings.hopeless].sort((a, b) => a.atSeconds - b.atSeconds);
   }
 
-  begin(_spider: SpiderSim): void {
+  begin(_spider: SpiderSim, origin?: Readonly<Vec3Out>): void {
     this.maxZ = 0;
     this.maxAbsX = 0;
+    this.x0 = origin ? origin.x : 0;
+    this.z0 = origin ? origin.z : 0;
     this.elapsed = 0;
     this.nextCheck = 0;
     this.stopReason = null;
@@ -74,8 +79,9 @@ export class WalkTask implements Task {
   step(spider: SpiderSim, info: TaskStepInfo): StepVerdict {
     this.vibration.record(info.targets, info.anglesBefore);
     spider.sternumPosition(_p);
-    if (_p.z > this.maxZ) this.maxZ = _p.z;
-    const ax = Math.abs(_p.x);
+    const z = _p.z - this.z0;
+    if (z > this.maxZ) this.maxZ = z;
+    const ax = Math.abs(_p.x - this.x0);
     if (ax > this.maxAbsX) this.maxAbsX = ax;
     this.elapsed = info.time;
     this.vital.record(info.vitalContact, info.vitalParts, info.dt);
