@@ -55,6 +55,8 @@ export class FlatSolver extends Solver {
   private dv = new Float64Array(0);
   /** Tree rows whose impulse was fixed at a bound this step (taken out of the block). */
   private fixed = new Uint8Array(0);
+  /** Tree rows that ended the last step at a bound. */
+  private saturated = new Uint8Array(0);
   private treeConstraints: readonly { update(): void }[] = [];
   private projDx = new Float64Array(0);
   private dlTree = new Float64Array(0);
@@ -90,6 +92,7 @@ export class FlatSolver extends Solver {
     this.treeSet = new Set(this.treeRows);
     this.res = new Float64Array(this.treeRows.length);
     this.fixed = new Uint8Array(this.treeRows.length);
+    this.saturated = new Uint8Array(this.treeRows.length);
     this.dlTree = new Float64Array(this.treeRows.length);
   }
 
@@ -253,6 +256,13 @@ export class FlatSolver extends Solver {
       if (tot * tot < tolSquared) break;
     }
 
+    if (tree) {
+      for (let k = 0; k < nT; k++) {
+        const f = (nS + k) * 7;
+        const l = lambda[nS + k]!;
+        this.saturated[k] = rowF[f + 4]! > rowF[f + 3]! && (l <= rowF[f + 3]! || l >= rowF[f + 4]!) ? 1 : 0;
+      }
+    }
     for (let i = 0; i < nb; i++) {
       const b = bodies[i]!;
       const k = i * 6;
@@ -378,11 +388,13 @@ export class FlatSolver extends Solver {
     this.fixed.fill(0);
     for (let k = 0; k < nT; k++) tree.live[k] = this.treeRows[k]!.enabled ? 1 : 0;
     // A motor and a limit on the same hinge share one axis: in the block they would be linearly
-    // dependent. Near a limit the motor leaves the block and is solved row by row (fixed = 2).
+    // dependent. Near a limit the motor leaves the block and is solved row by row (fixed = 2); so
+    // does a motor that ended the last step at its torque bound (it most likely will again, and
+    // discovering that in the active-set loop costs a refactorisation).
     for (let k = 0; k + HINGE_ROWS <= nT; k += HINGE_ROWS) {
       const motor = this.treeRows[k + 5]!;
       const limit = this.treeRows[k + 6]!;
-      if (motor.enabled && limit.enabled) {
+      if (motor.enabled && (limit.enabled || this.saturated[k + 5])) {
         this.fixed[k + 5] = 2;
         tree.live[k + 5] = 0;
       }
@@ -401,17 +413,20 @@ export class FlatSolver extends Solver {
       // I_world = R·diag(I)·Rᵀ
       const q = b.quaternion;
       const x = q.x, y = q.y, z = q.z, w = q.w;
-      const R = [
-        1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
-        2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
-        2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y),
-      ];
-      const I = [b.inertia.x, b.inertia.y, b.inertia.z];
-      for (let r = 0; r < 3; r++) {
-        for (let c = 0; c < 3; c++) {
-          Iw[i * 9 + r * 3 + c] = R[r * 3]! * I[0]! * R[c * 3]! + R[r * 3 + 1]! * I[1]! * R[c * 3 + 1]! + R[r * 3 + 2]! * I[2]! * R[c * 3 + 2]!;
-        }
-      }
+      const r00 = 1 - 2 * (y * y + z * z), r01 = 2 * (x * y - z * w), r02 = 2 * (x * z + y * w);
+      const r10 = 2 * (x * y + z * w), r11 = 1 - 2 * (x * x + z * z), r12 = 2 * (y * z - x * w);
+      const r20 = 2 * (x * z - y * w), r21 = 2 * (y * z + x * w), r22 = 1 - 2 * (x * x + y * y);
+      const i0 = b.inertia.x, i1 = b.inertia.y, i2 = b.inertia.z;
+      const o = i * 9;
+      Iw[o] = r00 * i0 * r00 + r01 * i1 * r01 + r02 * i2 * r02;
+      Iw[o + 1] = r00 * i0 * r10 + r01 * i1 * r11 + r02 * i2 * r12;
+      Iw[o + 2] = r00 * i0 * r20 + r01 * i1 * r21 + r02 * i2 * r22;
+      Iw[o + 3] = Iw[o + 1]!;
+      Iw[o + 4] = r10 * i0 * r10 + r11 * i1 * r11 + r12 * i2 * r12;
+      Iw[o + 5] = r10 * i0 * r20 + r11 * i1 * r21 + r12 * i2 * r22;
+      Iw[o + 6] = Iw[o + 2]!;
+      Iw[o + 7] = Iw[o + 5]!;
+      Iw[o + 8] = r20 * i0 * r20 + r21 * i1 * r21 + r22 * i2 * r22;
     }
   }
 
