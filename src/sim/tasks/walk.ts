@@ -8,7 +8,8 @@
  * relative to where the sternum was handed over (`begin`'s origin); vibration =
  * 1 − (joints flipping direction more than 5 times a second)/40. Vital contact: 'end' stops the
  * episode (the earlier walkers), 'penalise' multiplies by 1/(1 + Σ dt·parts/29) (Walking07),
- * 'ignore' lets it go on (Walking08). Optional hopeless checks stop a walker early.
+ * 'ignore' lets it go on (Walking08). Optional hopeless checks stop a walker early. Optional
+ * survival weighting (not in the thesis) × the fraction of the scored seconds survived.
  */
 import { z } from 'zod';
 import type { SpiderSim, Vec3Out } from '../spider-api';
@@ -30,6 +31,11 @@ export const walkSettingsSchema = z.strictObject({
   vibrationHz: z.number().positive().default(5),
   /** Early termination of hopeless walkers (not in the thesis; none by default). */
   hopeless: z.array(hopelessCheckSchema).default([]),
+  /**
+   * 'lifespan': × (scored seconds run / episode seconds), so that with vitalContact 'end' a lunge
+   * that falls after 2 s scores less than a slower walker that stays up (not in the thesis).
+   */
+  survival: z.enum(['none', 'lifespan']).default('none'),
 });
 export type WalkSettings = z.infer<typeof walkSettingsSchema>;
 
@@ -104,8 +110,12 @@ export class WalkTask implements Task {
     return this.settings.vitalContact === 'penalise' ? this.vital.penaltyFactor() : 1;
   }
 
+  private survivalFactor(): number {
+    return this.settings.survival === 'lifespan' ? Math.min(1, this.elapsed / this.settings.seconds) : 1;
+  }
+
   fitness(): number {
-    return walkFitness(this.maxZ, this.maxAbsX, this.vibration.factor(this.elapsed), this.vitalPenalty());
+    return walkFitness(this.maxZ, this.maxAbsX, this.vibration.factor(this.elapsed), this.vitalPenalty()) * this.survivalFactor();
   }
 
   summary(): Record<string, number> {
@@ -117,6 +127,7 @@ export class WalkTask implements Task {
       vibratingJoints: this.vibration.vibratingJoints(this.elapsed),
       vitalContactSeconds: this.vital.contactSeconds,
       vitalPenalty: this.vitalPenalty(),
+      survival: this.survivalFactor(),
     };
   }
 }

@@ -19,6 +19,7 @@ describe('task settings', () => {
       vitalContact: 'penalise',
       vibrationHz: 5,
       hopeless: [],
+      survival: 'none',
     });
     expect(TASK_NAMES).toEqual(['stand', 'walk']);
   });

@@ -70,6 +70,19 @@ describe('walk fitness', () => {
     expect(task.fitness()).toBeCloseTo(1.4 / (1 + partSeconds), 14);
   });
 
+  it("survival 'lifespan': × the fraction of the scored seconds survived (none by default)", () => {
+    // PATH is 4 steps of 0.1 s; with a 1-s episode ended by vital contact at step 3 (0.3 s): × 0.3.
+    const ended = run(PATH, { vitalContact: 'end', survival: 'lifespan', seconds: 1 }, [0, 0, 1, 0]);
+    expect(ended.task.summary().survival).toBeCloseTo(0.3, 14);
+    expect(ended.task.fitness()).toBeCloseTo((1.0 - 0.6) * 0.3, 14);
+    // A whole episode keeps its fitness (0.4 s of a 0.4-s episode).
+    const whole = run(PATH, { vitalContact: 'ignore', survival: 'lifespan', seconds: 0.4 });
+    expect(whole.task.fitness()).toBeCloseTo(1.4, 12);
+    expect(run(PATH, { vitalContact: 'end', seconds: 1 }, [0, 0, 1, 0]).task.fitness()).toBeCloseTo(0.4, 14);
+    expect(walkSettingsSchema.parse({ task: 'walk' }).survival).toBe('none');
+    expect(walkSettingsSchema.safeParse({ task: 'walk', survival: 'forever' }).success).toBe(false);
+  });
+
   it("variant 'ignore': vital contact changes nothing", () => {
     const { task } = run(PATH, { vitalContact: 'ignore' }, [1, 1, 1, 1]);
     expect(task.fitness()).toBeCloseTo(1.4, 14);
