@@ -42,7 +42,9 @@ export const networkControllerSettingsSchema = z
 
 /** Validates settings (missing keys take the defaults); lists every problem by key. */
 export function parseNetworkControllerSettings(raw: unknown): NetworkControllerSettings {
-  const base = raw !== null && typeof raw === 'object' && !Array.isArray(raw) ? { ...DEFAULT_NETWORK_CONTROLLER_SETTINGS, ...raw } : raw;
+  // keys left out (or undefined) take the defaults
+  const given = raw !== null && typeof raw === 'object' && !Array.isArray(raw) ? Object.entries(raw).filter(([, v]) => v !== undefined) : undefined;
+  const base = given ? { ...DEFAULT_NETWORK_CONTROLLER_SETTINGS, ...Object.fromEntries(given) } : raw;
   const parsed = networkControllerSettingsSchema.safeParse(base);
   if (!parsed.success) {
     const problems = parsed.error.issues.map((i) => `${i.path.join('.') || '(settings)'}: ${i.message}`);

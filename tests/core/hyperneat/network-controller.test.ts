@@ -53,6 +53,8 @@ describe('NetworkController', () => {
 
   it('validates settings: defaults fill gaps, unknown keys and bad values are named', () => {
     expect(parseNetworkControllerSettings({})).toEqual({ activationsPerStep: 4, recurrentState: 'flush' });
+    expect(parseNetworkControllerSettings({ activationsPerStep: undefined, recurrentState: 'keep' })).toEqual({ activationsPerStep: 4, recurrentState: 'keep' });
+    expect(() => parseNetworkControllerSettings('fast')).toThrow(/invalid controller settings/);
     expect(() => parseNetworkControllerSettings({ activationsPerStep: 0, recurrentState: 'hold', colour: 1 })).toThrow(
       /activationsPerStep: .*recurrentState: .*colour/s,
     );
