@@ -1,0 +1,481 @@
+/**
+ * The substrate network on a 2D canvas: the three 7×8 layers side by side, links by sign (orange
+ * +, blue −) and |weight| (alpha, width), filters by link class and weight threshold, a node's
+ * links highlighted on hover or click, connection counts, and every node's live activation.
+ *
+ * Cost per frame: the links are drawn to an offscreen layer once per network, filter or size
+ * change; a frame copies the layers and fills 168 circles. Mount:
+ *
+ *   const view = new SubstrateView(canvas, { substrate, onSelect(node) { ... } });
+ *   view.setNetwork(decodedNetwork);            // NetworkData | null
+ *   view.setActivations(controller.network.values); // each frame (network order)
+ */
+import { LINK_CLASS_NAMES, type Substrate } from '../../core/hyperneat/substrate';
+import type { NetworkData } from '../../core/network/network-data';
+import { CanvasSurface, VIEW_FONT } from './canvas-surface';
+import { activationFillIndex, activationFills, formatCount, rgba, VIEW_COLORS } from './palette';
+import { describeNode, layoutSubstrate, nodeAt, type SubstrateLayout } from './substrate-layout';
+import {
+  defaultLinkFilters,
+  flattenLinks,
+  LINK_CLASS_LABELS,
+  linksOfNode,
+  mergeLinkFilters,
+  nodeDegree,
+  summarizeConnections,
+  visibleMask,
+  type ConnectionSummary,
+  type LinkFilterChanges,
+  type LinkFilters,
+  type SubstrateLinks,
+} from './substrate-links';
+
+export interface SubstrateViewOptions {
+  substrate: Substrate;
+  filters?: LinkFilterChanges;
+  title?: string;
+  /** The node under the pointer changed (−1: none). */
+  onHover?(node: number, description: string | null): void;
+  /** A click pinned a node (−1: cleared). */
+  onSelect?(node: number): void;
+  /** Counts changed (new network or filters). */
+  onSummary?(summary: ConnectionSummary): void;
+}
+
+const BUCKETS = 8;
+const FILL_STEPS = 200;
+const BOTTOM_MARGIN = 38;
+
+interface HeaderItem {
+  text: string;
+  x: number;
+  y: number;
+  font: string;
+  color: string;
+  align: CanvasTextAlign;
+  strike: boolean;
+}
+
+export class SubstrateView {
+  private substrate: Substrate;
+  private links: SubstrateLinks | null = null;
+  private mask = new Uint8Array(0);
+  private filterState: LinkFilters;
+  private summary: ConnectionSummary;
+  private layout: SubstrateLayout | null = null;
+  private readonly surface: CanvasSurface;
+  private baseLayer: HTMLCanvasElement | undefined;
+  private linkLayer: HTMLCanvasElement | undefined;
+  private labelLayer: HTMLCanvasElement | undefined;
+  private header: HeaderItem[] = [];
+  private layersStale = true;
+  private activations: Float64Array;
+  private hasActivations = false;
+  private hovered = -1;
+  private selected = -1;
+  private highlightLinks: number[] = [];
+  private highlightFor = -2;
+  private frame = 0;
+  private destroyed = false;
+  private readonly fills = activationFills(FILL_STEPS);
+  private readonly title: string;
+
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private readonly options: SubstrateViewOptions,
+  ) {
+    this.substrate = options.substrate;
+    this.title = options.title ?? 'Substrate network';
+    this.filterState = mergeLinkFilters(defaultLinkFilters(), options.filters ?? {});
+    this.summary = summarizeConnections(null, this.filterState);
+    this.activations = new Float64Array(this.nodeCount());
+    this.surface = new CanvasSurface(canvas, () => this.invalidate(true));
+    canvas.dataset.view = 'substrate';
+    canvas.addEventListener('pointermove', this.onPointerMove);
+    canvas.addEventListener('pointerleave', this.onPointerLeave);
+    canvas.addEventListener('click', this.onClick);
+    this.publish();
+    this.invalidate(true);
+  }
+
+  /** Shows a decoded network (null: none). A genome file's own substrate may come with it. */
+  setNetwork(network: NetworkData | null, substrate?: Substrate): void {
+    if (substrate && substrate !== this.substrate) {
+      this.substrate = substrate;
+      this.activations = new Float64Array(this.nodeCount());
+      this.hasActivations = false;
+      this.layout = null;
+    }
+    if (network && network.nodeCount !== this.nodeCount()) {
+      throw new Error(`the network has ${network.nodeCount} nodes; this substrate has ${this.nodeCount()}`);
+    }
+    this.links = network ? flattenLinks(network, this.substrate) : null;
+    this.mask = new Uint8Array(this.links?.count ?? 0);
+    this.selected = -1;
+    this.refilter();
+  }
+
+  /** Changes some filters; unknown classes or a bad threshold throw, listing each problem. */
+  setFilters(changes: LinkFilterChanges): void {
+    this.filterState = mergeLinkFilters(this.filterState, changes);
+    this.refilter();
+  }
+
+  get filters(): LinkFilters {
+    return { classes: { ...this.filterState.classes }, threshold: this.filterState.threshold };
+  }
+
+  /** Counts: total and shown, per class (as the read-out shows them). */
+  connectionSummary(): ConnectionSummary {
+    return this.summary;
+  }
+
+  /** Node activations in network order (inputs, outputs, hidden); null clears. Draws at once. */
+  setActivations(values: ArrayLike<number> | null): void {
+    if (values === null) {
+      this.hasActivations = false;
+      this.activations.fill(0);
+    } else {
+      const n = Math.min(values.length, this.activations.length);
+      for (let v = 0; v < n; v++) this.activations[v] = values[v]!;
+      this.hasActivations = true;
+    }
+    this.render();
+  }
+
+  /** Pins a node's links (−1 clears), as a click does. */
+  select(node: number): void {
+    this.selected = node >= 0 && node < this.nodeCount() ? node : -1;
+    this.invalidate(false);
+  }
+
+  /** Where a node is drawn, in CSS pixels from the canvas's top left (null before the first draw). */
+  nodePosition(node: number): { x: number; y: number } | null {
+    const l = this.layout;
+    if (!l || node < 0 || node >= l.nodeX.length) return null;
+    return { x: l.nodeX[node]!, y: l.nodeY[node]! };
+  }
+
+  get selectedNode(): number {
+    return this.selected;
+  }
+
+  /** Draws now (normally done on the next animation frame after a change). */
+  render(): void {
+    if (this.destroyed) return;
+    if (this.surface.measure() || !this.layout) this.layersStale = true;
+    const g = this.surface.context();
+    if (this.layersStale) {
+      const top = this.planHeader(g, this.surface.width);
+      this.layout = layoutSubstrate(this.substrate, this.surface.width, this.surface.height, { top, bottom: BOTTOM_MARGIN });
+      this.drawLayers();
+    }
+    const layout = this.layout!;
+    const focus = this.selected >= 0 ? this.selected : this.hovered;
+    g.setTransform(1, 0, 0, 1, 0, 0);
+    g.drawImage(this.baseLayer!, 0, 0);
+    g.globalAlpha = focus >= 0 ? 0.22 : 1;
+    g.drawImage(this.linkLayer!, 0, 0);
+    g.globalAlpha = 1;
+    g.drawImage(this.labelLayer!, 0, 0);
+    g.setTransform(this.surface.dpr, 0, 0, this.surface.dpr, 0, 0);
+    if (focus >= 0) this.drawFocusLinks(g, focus);
+    this.drawNodes(g, layout, focus);
+    this.drawStatus(g, layout, focus);
+  }
+
+  destroy(): void {
+    this.destroyed = true;
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.surface.destroy();
+    this.canvas.removeEventListener('pointermove', this.onPointerMove);
+    this.canvas.removeEventListener('pointerleave', this.onPointerLeave);
+    this.canvas.removeEventListener('click', this.onClick);
+    for (const layer of [this.baseLayer, this.linkLayer, this.labelLayer]) if (layer) layer.width = layer.height = 0;
+  }
+
+  private nodeCount(): number {
+    return this.substrate.inputs.length + this.substrate.outputs.length + this.substrate.hidden.length;
+  }
+
+  private refilter(): void {
+    if (this.links) visibleMask(this.links, this.filterState, this.mask);
+    this.summary = summarizeConnections(this.links, this.filterState, this.mask);
+    this.highlightFor = -2;
+    this.publish();
+    this.invalidate(true);
+  }
+
+  private publish(): void {
+    const s = this.summary;
+    this.canvas.dataset.connections = String(s.total);
+    this.canvas.dataset.visibleConnections = String(s.visible);
+    this.canvas.setAttribute('aria-label', `${this.title}: ${s.total} connections, ${s.visible} shown`);
+    this.options.onSummary?.(s);
+  }
+
+  private invalidate(layers: boolean): void {
+    if (layers) this.layersStale = true;
+    if (this.frame || this.destroyed) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.render();
+    });
+  }
+
+  private drawLayers(): void {
+    this.layersStale = false;
+    this.baseLayer = this.surface.layer(this.baseLayer);
+    this.linkLayer = this.surface.layer(this.linkLayer);
+    this.labelLayer = this.surface.layer(this.labelLayer);
+    this.drawBase(this.baseLayer.getContext('2d')!, this.layout!);
+    this.drawLabels(this.labelLayer.getContext('2d')!, this.layout!);
+    const g = this.linkLayer.getContext('2d')!;
+    g.clearRect(0, 0, this.surface.width, this.surface.height);
+    if (!this.links) return;
+    const { links, mask } = this;
+    const scale = links.maxAbsWeight > 0 ? links.maxAbsWeight : this.substrate.maxWeight;
+    // many faint links read better than a few: fade with the number shown
+    const density = Math.min(1, Math.max(0.3, Math.sqrt(2000 / Math.max(1, this.summary.visible))));
+    g.lineCap = 'round';
+    for (let sign = 0; sign < 2; sign++) {
+      for (let b = 0; b < BUCKETS; b++) {
+        const f = (b + 0.5) / BUCKETS;
+        g.beginPath();
+        let any = false;
+        for (let e = 0; e < links.count; e++) {
+          if (!mask[e]) continue;
+          const w = links.weight[e]!;
+          if ((w < 0 ? 1 : 0) !== sign) continue;
+          if (Math.min(BUCKETS - 1, Math.floor((Math.abs(w) / scale) * BUCKETS)) !== b) continue;
+          this.tracePath(g, links.source[e]!, links.target[e]!);
+          any = true;
+        }
+        if (!any) continue;
+        g.strokeStyle = rgba(sign === 0 ? VIEW_COLORS.positive : VIEW_COLORS.negative, density * (0.05 + 0.6 * f ** 1.3));
+        g.lineWidth = 0.5 + 1.8 * f;
+        g.stroke();
+      }
+    }
+  }
+
+  /** Adds one link to the current path: a curve bowing to its left (so a→b and b→a part), a ring for a self-loop. */
+  private tracePath(g: CanvasRenderingContext2D, s: number, t: number): void {
+    const { nodeX, nodeY, radius } = this.layout!;
+    const x1 = nodeX[s]!;
+    const y1 = nodeY[s]!;
+    if (s === t) {
+      g.moveTo(x1 + radius * 1.6, y1);
+      g.arc(x1, y1, radius * 1.6, 0, Math.PI * 2);
+      return;
+    }
+    const x2 = nodeX[t]!;
+    const y2 = nodeY[t]!;
+    const dx = x2 - x1;
+    const dy = y2 - y1;
+    // bow to the left of the direction; the apex sits at most ~20 px off the chord
+    const len = Math.hypot(dx, dy) || 1;
+    const k = Math.min(len * 0.22, 40) / len;
+    g.moveTo(x1, y1);
+    g.quadraticCurveTo((x1 + x2) / 2 + dy * k, (y1 + y2) / 2 - dx * k, x2, y2);
+  }
+
+  private drawBase(g: CanvasRenderingContext2D, layout: SubstrateLayout): void {
+    g.fillStyle = VIEW_COLORS.background;
+    g.fillRect(0, 0, layout.width, layout.height);
+    g.fillStyle = VIEW_COLORS.panel;
+    g.strokeStyle = VIEW_COLORS.panelBorder;
+    g.lineWidth = 1;
+    for (const p of layout.panels) {
+      g.beginPath();
+      g.roundRect(p.x + 0.5, p.y + 0.5, p.w - 1, p.h - 1, 6);
+      g.fill();
+      g.stroke();
+    }
+  }
+
+  /** Text over the links: header, panel titles, row and column labels. */
+  private drawLabels(g: CanvasRenderingContext2D, layout: SubstrateLayout): void {
+    g.clearRect(0, 0, layout.width, layout.height);
+    g.textBaseline = 'alphabetic';
+    for (const h of this.header) {
+      g.font = h.font;
+      g.fillStyle = h.color;
+      g.textAlign = h.align;
+      g.fillText(h.text, h.x, h.y);
+      if (h.strike) g.fillRect(h.x, h.y - 4, g.measureText(h.text).width, 1);
+    }
+    g.font = `600 11px ${VIEW_FONT}`;
+    g.fillStyle = VIEW_COLORS.mutedText;
+    g.textAlign = 'left';
+    for (const p of layout.panels) {
+      const z = (p.layer === 0 ? this.substrate.inputs : p.layer === 1 ? this.substrate.outputs : this.substrate.hidden)[0]?.[2];
+      g.fillText(`${p.title}${z !== undefined ? `  z = ${z}` : ''}`, p.x + 4, p.y - 5);
+    }
+    g.font = `11px ${VIEW_FONT}`;
+    g.textAlign = 'right';
+    g.textBaseline = 'middle';
+    for (const r of layout.rowLabels) g.fillText(r.text, layout.panels[0]!.x - 8, r.y);
+    g.textAlign = 'center';
+    g.font = `10px ${VIEW_FONT}`;
+    const cols = layout.columnLabels;
+    const spacing = cols.length > 1 ? Math.abs(cols[1]!.x - cols[0]!.x) : 99;
+    if (spacing >= 17) {
+      for (const c of cols) g.fillText(c.text, c.x, c.y);
+    } else {
+      // too tight for every leg: name each half of each panel
+      for (let k = 0; k + 7 < cols.length; k += 8) {
+        g.fillText('L1 … L4', (cols[k]!.x + cols[k + 3]!.x) / 2, cols[k]!.y);
+        g.fillText('R4 … R1', (cols[k + 4]!.x + cols[k + 7]!.x) / 2, cols[k]!.y);
+      }
+    }
+  }
+
+  /** Lays out the header (title, counts, per-class counts wrapping as needed); returns its height. */
+  private planHeader(g: CanvasRenderingContext2D, width: number): number {
+    const s = this.summary;
+    const items: HeaderItem[] = [];
+    const add = (text: string, x: number, y: number, font: string, color: string, align: CanvasTextAlign = 'left', strike = false): number => {
+      g.font = font;
+      items.push({ text, x, y, font, color, align, strike });
+      return g.measureText(text).width;
+    };
+    const bold = `600 13px ${VIEW_FONT}`;
+    const small = `11px ${VIEW_FONT}`;
+    const head = this.links ? `${this.title} · ${formatCount(s.total)} connections` : `${this.title} · no network`;
+    const headW = add(head, 10, 18, bold, VIEW_COLORS.text);
+    const shown = `shown ${formatCount(s.visible)}${s.filters.threshold > 0 ? ` with |w| ≥ ${s.filters.threshold.toFixed(2)}` : ''}${s.maxAbsWeight > 0 ? ` · max |w| ${s.maxAbsWeight.toFixed(2)}` : ''}`;
+    g.font = `12px ${VIEW_FONT}`;
+    let y = 18;
+    if (g.measureText(shown).width + headW + 30 <= width) add(shown, width - 10, y, `12px ${VIEW_FONT}`, VIEW_COLORS.mutedText, 'right');
+    else add(shown, 10, (y += 16), `12px ${VIEW_FONT}`, VIEW_COLORS.mutedText);
+    // per-class counts ("shown/total" when a threshold hides some); switched-off classes struck through
+    y += 17;
+    let x = 10;
+    g.font = small;
+    for (const n of LINK_CLASS_NAMES) {
+      const c = s.byClass[n];
+      const text = `${LINK_CLASS_LABELS[n]} ${c.visible !== c.total && c.visible > 0 ? `${formatCount(c.visible)}/` : ''}${formatCount(c.total)}`;
+      const w = g.measureText(text).width;
+      if (x > 10 && x + w > width - 10) {
+        x = 10;
+        y += 15;
+      }
+      const on = s.filters.classes[n];
+      add(text, x, y, small, on ? VIEW_COLORS.text : '#4d5966', 'left', !on);
+      x += w + 14;
+    }
+    this.header = items;
+    return y + 22;
+  }
+
+  private drawFocusLinks(g: CanvasRenderingContext2D, focus: number): void {
+    const links = this.links;
+    if (!links) return;
+    if (this.highlightFor !== focus) {
+      this.highlightLinks = linksOfNode(links, focus, this.mask);
+      this.highlightFor = focus;
+    }
+    const scale = links.maxAbsWeight > 0 ? links.maxAbsWeight : 1;
+    g.lineCap = 'round';
+    for (const e of this.highlightLinks) {
+      const w = links.weight[e]!;
+      const f = Math.abs(w) / scale;
+      g.beginPath();
+      this.tracePath(g, links.source[e]!, links.target[e]!);
+      g.strokeStyle = rgba(w < 0 ? VIEW_COLORS.negative : VIEW_COLORS.positive, 0.35 + 0.6 * f);
+      g.lineWidth = 0.8 + 2.2 * f;
+      g.stroke();
+    }
+  }
+
+  private drawNodes(g: CanvasRenderingContext2D, layout: SubstrateLayout, focus: number): void {
+    const { nodeX, nodeY, radius } = layout;
+    const acts = this.activations;
+    const n = nodeX.length;
+    for (let v = 0; v < n; v++) {
+      g.beginPath();
+      g.arc(nodeX[v]!, nodeY[v]!, radius, 0, Math.PI * 2);
+      g.fillStyle = this.fills[this.hasActivations ? activationFillIndex(acts[v]!, FILL_STEPS) : FILL_STEPS / 2]!;
+      g.fill();
+    }
+    g.beginPath();
+    for (let v = 0; v < n; v++) {
+      g.moveTo(nodeX[v]! + radius, nodeY[v]!);
+      g.arc(nodeX[v]!, nodeY[v]!, radius, 0, Math.PI * 2);
+    }
+    g.strokeStyle = VIEW_COLORS.nodeOutline;
+    g.lineWidth = 1;
+    g.stroke();
+    if (focus >= 0) {
+      g.beginPath();
+      g.arc(nodeX[focus]!, nodeY[focus]!, radius + 2, 0, Math.PI * 2);
+      g.strokeStyle = VIEW_COLORS.highlight;
+      g.lineWidth = 2;
+      g.stroke();
+    }
+  }
+
+  private drawStatus(g: CanvasRenderingContext2D, layout: SubstrateLayout, focus: number): void {
+    const y = layout.height - 8;
+    g.font = `12px ${VIEW_FONT}`;
+    g.textBaseline = 'alphabetic';
+    g.textAlign = 'left';
+    // legend, right-aligned: "+ weight  − weight  fill: activation −1 … +1" (dropped when narrow)
+    const parts: [string, string][] = [
+      ['+ weight', rgba(VIEW_COLORS.positive, 1)],
+      ['− weight', rgba(VIEW_COLORS.negative, 1)],
+      ['fill: activation −1 … +1', VIEW_COLORS.mutedText],
+    ];
+    const gap = 10;
+    const legendW = parts.reduce((a, [t]) => a + g.measureText(t).width + gap, -gap);
+    const showLegend = layout.width - legendW - 30 > 260;
+    if (showLegend) {
+      let x = layout.width - 10 - legendW;
+      for (const [t, color] of parts) {
+        g.fillStyle = color;
+        g.fillText(t, x, y);
+        x += g.measureText(t).width + gap;
+      }
+    }
+    let text = 'hover a node to see its links · click to pin';
+    g.fillStyle = VIEW_COLORS.mutedText;
+    if (focus >= 0) {
+      text = describeNode(this.substrate, focus, layout.bodyGrid);
+      if (this.hasActivations) text += ` · activation ${this.activations[focus]!.toFixed(3)}`;
+      if (this.links) {
+        const d = nodeDegree(this.links, focus);
+        text += ` · links in ${d.incoming}, out ${d.outgoing} (${this.highlightLinks.length} shown)`;
+      }
+      if (focus === this.selected) text += ' · pinned';
+      g.fillStyle = VIEW_COLORS.text;
+    }
+    g.fillText(text, 10, y, Math.max(50, layout.width - 20 - (showLegend ? legendW + 20 : 0)));
+  }
+
+  private readonly onPointerMove = (e: PointerEvent): void => {
+    if (!this.layout) return;
+    const p = this.surface.pointer(e);
+    const node = nodeAt(this.layout, p.x, p.y);
+    if (node === this.hovered) return;
+    this.hovered = node;
+    this.options.onHover?.(node, node >= 0 ? describeNode(this.substrate, node, this.layout.bodyGrid) : null);
+    this.invalidate(false);
+  };
+
+  private readonly onPointerLeave = (): void => {
+    if (this.hovered < 0) return;
+    this.hovered = -1;
+    this.options.onHover?.(-1, null);
+    this.invalidate(false);
+  };
+
+  private readonly onClick = (e: MouseEvent): void => {
+    if (!this.layout) return;
+    const p = this.surface.pointer(e);
+    const node = nodeAt(this.layout, p.x, p.y);
+    this.selected = node === this.selected ? -1 : node;
+    this.options.onSelect?.(this.selected);
+    this.invalidate(false);
+  };
+}
