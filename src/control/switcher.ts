@@ -50,7 +50,7 @@ export class ControllerSwitcher<N extends string = string> implements Controller
   private blendLength = 0;
   private switches = 0;
 
-  constructor(controllers: Readonly<Record<N, Controller>>, initial: N, settings: Partial<SwitcherSettings> = {}) {
+  constructor(controllers: Readonly<Record<N, Controller>>, initial: NoInfer<N>, settings: Partial<SwitcherSettings> = {}) {
     const s = { ...DEFAULT_SWITCHER_SETTINGS, ...settings };
     const problems = switcherSettingsProblems(s);
     if (problems.length > 0) throw new Error(`invalid switcher settings: ${problems.join('; ')}`);

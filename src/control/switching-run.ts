@@ -7,26 +7,17 @@
  */
 import type { Controller } from '../core/controller';
 import { LEG_COUNT } from '../core/layout/body-grid';
-import type { JointRanges } from '../sim/actuators';
 import { Episode, type EpisodeEnd, type EpisodeOptions } from '../sim/episode';
 import { resolveSpiderOptions } from '../sim/physics/options';
-import type { SensorSettings } from '../sim/sensors';
 import type { Vec3Out } from '../sim/spider-api';
 import { InterlockDetector } from './interlock';
-import { SensorAdapter } from './sensor-adapter';
-import { ControllerSwitcher, type SwitcherSettings } from './switcher';
+import { attachSwitcher, type ControllerSpec } from './episode-switcher';
+import type { ControllerSwitcher, SwitcherSettings } from './switcher';
 
 export type Role = 'stand' | 'walk';
 export const ROLES: readonly Role[] = ['stand', 'walk'];
 
-/** How to build a controller for one episode's spider (each run gets fresh controllers). */
-export interface ControllerSpec {
-  /** What it is, for reports: 'rest-pose', 'sine-gait', a file name. */
-  readonly label: string;
-  create(joints: JointRanges): Controller;
-  /** The sensor settings it was evolved with; absent: the episode's defaults. */
-  readonly sensors?: SensorSettings;
-}
+export type { ControllerSpec } from './episode-switcher';
 
 export type ControllerPair = Readonly<Record<Role, ControllerSpec>>;
 
@@ -90,13 +81,7 @@ export class SwitchingRun {
       seconds: this.totalSteps * this.dt,
       ignoreTaskStop: true,
     });
-    const ep = this.episode;
-    const make = (spec: ControllerSpec): Controller => {
-      const c = spec.create(ep.spider);
-      return spec.sensors ? new SensorAdapter(c, spec.sensors, ep) : c;
-    };
-    this.switcher = new ControllerSwitcher<Role>({ stand: make(controllers.stand), walk: make(controllers.walk) }, schedule[0]!.role, options.switcher);
-    ep.setController(this.switcher, true);
+    this.switcher = attachSwitcher<Role>(this.episode, controllers, schedule[0]!.role, options.switcher);
     this.velocity = new Float64Array(3 * this.totalSteps);
     this.position = new Float64Array(3 * (this.totalSteps + 1));
     this.vital = new Uint8Array(this.totalSteps);

@@ -5,6 +5,7 @@ import type { Controller } from '../../src/core/controller';
 import { REST_POSE_SPEC, SINE_GAIT_SPEC } from '../../src/control/controller-specs';
 import { runResponsiveness } from '../../src/control/responsiveness';
 import { robustnessSchedule, runRobustness } from '../../src/control/robustness';
+import { attachSwitcher } from '../../src/control/episode-switcher';
 import { SensorAdapter } from '../../src/control/sensor-adapter';
 import { robustnessSettings } from '../../src/control/settings';
 import { Episode } from '../../src/sim/episode';
@@ -110,5 +111,31 @@ describe('SensorAdapter', () => {
     expect(inner.seen).toHaveLength(15);
     expect(inner.seen).toEqual(direct.seen);
     expect(plain.seen[3]).not.toEqual(inner.seen[3]);
+  });
+});
+
+describe('attachSwitcher', () => {
+  it('builds each spec for the episode, wraps those with their own sensors, and drives the episode', () => {
+    const made: Recorder[] = [];
+    const spec = (label: string, sensors?: { attitude: 'thesis-raw'; clock: 'constant' }) => ({
+      label,
+      create: () => {
+        const r = new Recorder();
+        made.push(r);
+        return r;
+      },
+      ...(sensors ? { sensors } : {}),
+    });
+    const ep = new Episode(new Recorder(), { task: 'stand' }, 0, { seconds: Infinity, ignoreTaskStop: true });
+    const sw = attachSwitcher(ep, { stand: spec('a', { attitude: 'thesis-raw', clock: 'constant' }), walk: spec('b') }, 'walk');
+    expect(ep.controller).toBe(sw);
+    expect(sw.get('stand')).toBeInstanceOf(SensorAdapter);
+    expect(sw.get('walk')).toBe(made[1]);
+    while (ep.phase !== 'scored') ep.step();
+    for (let i = 0; i < 5; i++) ep.step();
+    sw.switchTo('stand');
+    for (let i = 0; i < 3; i++) ep.step();
+    expect([made[0]!.seen.length, made[1]!.seen.length]).toEqual([3, 5]);
+    expect(made[0]!.seen[0]![3]).toBe(1); // the constant clock
   });
 });
