@@ -2,16 +2,19 @@
  * The one evaluation code path: genome → substrate network → episode(s) → fitness. It runs as a
  * worker job handler (Web Worker, Node worker thread) and in-process (SerialEvaluator) alike, and
  * is a pure function of (genome, run settings, generation): every episode's seed derives from
- * (run seed, generation, genome id, trial), never from which worker ran it.
+ * (run seed, generation, genome id, trial), never from which worker ran it (and so does a
+ * lead-in's length, drawn by the episode from that seed).
  */
 import { SubstrateDecoder } from '../core/hyperneat/decode';
 import { NetworkController } from '../core/hyperneat/network-controller';
 import { connectionCount } from '../core/network/network-data';
 import type { GenomeData } from '../core/neat/genome-types';
 import { evaluationSeed } from '../core/rng/rng';
-import { runEpisode, type EpisodeEnd, type EpisodeSummary } from '../sim/episode';
+import { runEpisode, type EpisodeEnd, type EpisodeSummary, type LeadInOptions } from '../sim/episode';
+import { RestPoseController } from '../sim/gaits/rest-pose';
+import { SineGaitController } from '../sim/gaits/sine-gait';
 import { createTask } from '../sim/tasks/registry';
-import { parseRunSettings, type RunSettings } from './run-settings';
+import { parseRunSettings, type LeadInSettings, type RunSettings } from './run-settings';
 
 export interface GenomeJob {
   /** The genome's id (results are keyed by it). */
@@ -26,6 +29,8 @@ export interface TrialOutcome {
   end: EpisodeEnd;
   reason: string | null;
   summary: EpisodeSummary;
+  /** Unscored seconds another controller drove first (0 without a lead-in). */
+  leadInSeconds: number;
 }
 
 export interface GenomeEvaluation {
@@ -38,10 +43,25 @@ export interface GenomeEvaluation {
 export interface PreparedEvaluation {
   settings: RunSettings;
   decoder: SubstrateDecoder;
+  /** The lead-in as the episode takes it; a genome file's network is decoded here, once. */
+  leadIn: LeadInOptions | null;
 }
 
 export function prepareEvaluation(settings: RunSettings): PreparedEvaluation {
-  return { settings, decoder: new SubstrateDecoder(settings.substrate) };
+  const lead = settings.evaluation.leadIn;
+  return { settings, decoder: new SubstrateDecoder(settings.substrate), leadIn: lead ? leadInOptions(lead) : null };
+}
+
+function leadInOptions(lead: LeadInSettings): LeadInOptions {
+  const seconds = { min: lead.minSeconds, max: lead.maxSeconds };
+  const c = lead.controller;
+  if (c === 'sine-gait') return { controller: (joints) => new SineGaitController(joints), seconds };
+  if (c === 'rest-pose') return { controller: (joints) => new RestPoseController(joints), seconds };
+  // One controller serves every episode: the episode resets it when its lead-in begins.
+  const file = c.genomeFile;
+  const network = new SubstrateDecoder(file.substrate).decode(file.genome);
+  // A file without sensor settings was evolved with the defaults, whatever this run uses.
+  return { controller: new NetworkController(network, file.controller), seconds, sensors: file.sensors ?? {} };
 }
 
 export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): GenomeEvaluation {
@@ -55,8 +75,9 @@ export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): Ge
       spider: settings.spider,
       sensors: settings.sensors,
       perturbation: settings.evaluation.perturbation,
+      leadIn: prep.leadIn,
     });
-    trials.push({ seed, fitness: r.fitness, end: r.end, reason: r.reason, summary: r.summary });
+    trials.push({ seed, fitness: r.fitness, end: r.end, reason: r.reason, summary: r.summary, leadInSeconds: r.leadInSeconds });
   }
   return { fitness: aggregateFitness(trials, settings), connections: connectionCount(network), trials };
 }

@@ -7,8 +7,9 @@ import { z } from 'zod';
 import { Activation } from '../core/cppn/activation';
 import { parseNetworkControllerSettings, type NetworkControllerSettings } from '../core/hyperneat/network-controller';
 import { THESIS_STANDER_SUBSTRATE, THESIS_SUBSTRATE, substrateProblems, type Substrate } from '../core/hyperneat/substrate';
+import { GenomeFileError } from '../core/genome-io/errors';
 import { sensorSettingsSchema } from '../core/genome-io/genome-file-schema';
-import type { StoredSensorSettings } from '../core/genome-io/genome-file';
+import { genomeFileFromJson, type GenomeFile, type StoredSensorSettings } from '../core/genome-io/genome-file';
 import { THESIS_NEAT_SETTINGS, THESIS_STANDER_NEAT_SETTINGS } from '../core/neat/presets';
 import { validateNeatSettings, type NeatSettings } from '../core/neat/settings';
 import type { GenomeInit } from '../core/neat/genome';
@@ -17,6 +18,48 @@ import { parseTaskSettings, type TaskName, type TaskSettings } from '../sim/task
 
 export const RUN_SETTINGS_VERSION = 1;
 
+/** Who drives during a lead-in: a scripted controller, or an evolved one from its genome file. */
+export type LeadInControllerSetting = 'sine-gait' | 'rest-pose' | { genomeFile: GenomeFile };
+export const SCRIPTED_LEAD_INS = ['sine-gait', 'rest-pose'] as const;
+
+/** Validates a lead-in controller: a scripted name, or { genomeFile } holding a whole genome file. */
+const leadInControllerSchema = z.unknown().transform((v, ctx): LeadInControllerSetting => {
+  if (typeof v === 'string' && (SCRIPTED_LEAD_INS as readonly string[]).includes(v)) return v as LeadInControllerSetting;
+  const keys = v !== null && typeof v === 'object' && !Array.isArray(v) ? Object.keys(v) : null;
+  if (!keys || keys.length !== 1 || keys[0] !== 'genomeFile') {
+    ctx.addIssue({ code: 'custom', message: `expected ${SCRIPTED_LEAD_INS.map((n) => `'${n}'`).join(', ')} or { genomeFile: <a genome file object> }, got ${JSON.stringify(v)}` });
+    return z.NEVER;
+  }
+  try {
+    return { genomeFile: genomeFileFromJson((v as { genomeFile: unknown }).genomeFile, 'genomeFile') };
+  } catch (e) {
+    const problems = e instanceof GenomeFileError ? e.problems : [(e as Error).message];
+    for (const p of problems) {
+      // A genome file problem reads 'path: message'; its path goes under genomeFile.
+      const m = /^([^\s:()]+): ([\s\S]*)$/.exec(p);
+      ctx.addIssue({ code: 'custom', message: m ? m[2]! : p, path: m ? ['genomeFile', m[1]!] : ['genomeFile'] });
+    }
+    return z.NEVER;
+  }
+});
+
+const leadInSchema = z
+  .strictObject({
+    controller: leadInControllerSchema,
+    /** The lead-in's length in each trial is drawn uniformly from [minSeconds, maxSeconds] (seeded). */
+    minSeconds: z.number().min(0).max(60),
+    maxSeconds: z.number().min(0).max(60),
+  })
+  .superRefine(
+    (v, ctx) => {
+      const { minSeconds: min, maxSeconds: max } = v as { minSeconds: unknown; maxSeconds: unknown };
+      if (typeof min === 'number' && typeof max === 'number' && min > max) ctx.addIssue({ code: 'custom', message: `must be ≥ minSeconds (${min}), got ${max}`, path: ['maxSeconds'] });
+    },
+    // Also when another field failed, so that every problem is named at once.
+    { when: () => true },
+  );
+export type LeadInSettings = z.output<typeof leadInSchema>;
+
 const evaluationSchema = z.strictObject({
   /** Episodes per genome, each with its own seed; their fitness is aggregated. */
   trials: z.number().int().min(1).max(64).default(1),
@@ -24,6 +67,11 @@ const evaluationSchema = z.strictObject({
   aggregate: z.enum(['mean', 'min']).default('mean'),
   /** Varied start poses (after the preparation): each joint offset by up to ±jointAngle rad. */
   perturbation: z.strictObject({ jointAngle: z.number().min(0).max(3), seconds: z.number().min(0).max(10) }).nullable().default(null),
+  /**
+   * Switch robustness: before each trial's scored phase another controller drives the spider
+   * (after the perturbation, if any), and the candidate is scored from the state it leaves.
+   */
+  leadIn: leadInSchema.nullable().default(null),
 });
 export type EvaluationSettings = z.output<typeof evaluationSchema>;
 
