@@ -38,6 +38,8 @@ export const spiderOptionsSchema = z.strictObject({
   exactJoints: z.boolean().default(true),
   /** After each physics step, move the bodies so the hinges' pivot, axis and limit errors vanish (Newton passes; needs exactJoints). */
   projectionPasses: z.number().int().min(0).max(8).default(3),
+  /** Projection stops once every pivot (units) and axis/limit error (radians) is within this. */
+  projectionTolerance: z.number().min(0).max(1).default(1e-3),
   /** SPOOK relaxation of the hinge rows (steps to correct a drift; lower is stiffer). */
   jointRelaxation: z.number().positive().max(100).default(4),
   /** Fraction of last step's impulse joint rows (motors, limits) start from; 0 = off. */

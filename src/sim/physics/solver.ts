@@ -290,12 +290,14 @@ export class FlatSolver extends Solver {
    * Post-stabilisation: after the step's integration, move the tree's bodies (positions and
    * orientations, not velocities) so that the hinge rows' position errors vanish, by one exact
    * tree solve of (J M⁻¹ Jᵀ) Δλ = −g. Light fast segments otherwise drift apart at their pivots.
-   * (refactor = false keeps the last factorisation: cheaper, but measured to let limit errors
+   * Returns the largest error it found (before correcting); errors all within `tolerance` are
+   * left alone (no solve). (refactor = false keeps the last factorisation: cheaper, but measured to let limit errors
    * reach 20°+ in the stress test, so every pass refactors by default.)
    */
-  project(world: World, refactor = true): void {
+  project(world: World, tolerance = 0, refactor = true): number {
     const tree = this.tree;
-    if (!tree) return;
+    if (!tree) return 0;
+    let worst = 0;
     for (const c of this.treeConstraints) c.update();
     const rows = this.treeRows;
     const nT = rows.length;
@@ -330,12 +332,15 @@ export class FlatSolver extends Solver {
         tree.Jh[o + 9] = GB.rotational.x; tree.Jh[o + 10] = GB.rotational.y; tree.Jh[o + 11] = GB.rotational.z;
         tree.eps[k] = 1e-9;
         res[k] = -g;
+        if (g > worst) worst = g;
+        else if (-g > worst) worst = -g;
       } else {
         tree.Jh.fill(0, o, o + 12);
         tree.eps[k] = 1;
         res[k] = 0;
       }
     }
+    if (worst <= tolerance) return worst; // already within tolerance: skip the solve
     const bodies = world.bodies;
     this.ensure(1, bodies.length);
     if (refactor) {
@@ -365,6 +370,7 @@ export class FlatSolver extends Solver {
       b.updateInertiaWorld(true);
       b.aabbNeedsUpdate = true;
     }
+    return worst;
   }
 
   /** A row that takes no impulse (J = 0, λ fixed at 0). */

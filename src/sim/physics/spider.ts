@@ -166,7 +166,10 @@ class CannonSpider implements SpiderPhysics {
     for (let k = 0; k < this.settings.substeps; k++) {
       this.driveMotors();
       this.world.step(this.physicsDt); // one argument: the fixed-step, deterministic form
-      for (let p = 0; p < this.settings.projectionPasses; p++) this.solver.project(this.world);
+      const tol = this.settings.projectionTolerance;
+      for (let p = 0; p < this.settings.projectionPasses; p++) {
+        if (this.solver.project(this.world, tol) <= tol) break;
+      }
       this.contacts.collect(this.world);
     }
     this.steps++;
