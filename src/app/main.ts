@@ -38,7 +38,7 @@ async function start(): Promise<void> {
 
   const champions = await loadBundledChampions(import.meta.env.BASE_URL);
   const drive = createDriveMode(overlay, core, champions, genome);
-  const evolve = createEvolveMode(side, { core, genome, genomePanel, scene, onSession: () => modes.refresh('evolve') });
+  const evolve = createEvolveMode(side, { core, genome, genomePanel, scene, onSession: () => modes.refresh('evolve'), onResumeOffer: () => modes.set('evolve') });
 
   const modes: ModeSwitch = new ModeSwitch(core, {
     session: (mode: AppMode) => (mode === 'drive' ? drive.session : mode === 'evolve' ? evolve.session : sandbox.session),

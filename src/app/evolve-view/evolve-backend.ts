@@ -1,8 +1,9 @@
 /**
  * What the evolve view needs from an evolution run in the browser, whatever runs it: start,
  * pause, resume, reset, restore from an autosave, and events per generation. The implementation
- * (run-driver.ts) sits over src/evolution's EvolutionRun and a Web Worker pool.
+ * (run-driver.ts) adapts src/app/evolve's EvolutionSession (EvolutionRun over Web Workers).
  */
+import type { GenomeData } from '../../core/neat/genome-types';
 import type { Champion, GenerationRecord } from '../../evolution/evolution-run';
 import type { Checkpoint } from '../../evolution/checkpoint';
 import type { RunSettings } from '../../evolution/run-settings';
@@ -23,7 +24,10 @@ export type EvolveStatus = 'idle' | 'running' | 'paused' | 'done' | 'error';
 export interface GenerationEvent {
   record: GenerationRecord;
   history: readonly GenerationRecord[];
+  /** The best genome of the run so far. */
   champion: Champion | null;
+  /** The best genome of this generation (what the replay shows), with its fitness. */
+  generationChampion: { genome: GenomeData; fitness: number } | null;
   /** The champion as a genome file, byte for byte what `cli train` writes for the same settings. */
   championText: string | null;
   settings: RunSettings;

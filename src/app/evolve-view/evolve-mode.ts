@@ -31,6 +31,8 @@ export interface EvolveModeDeps {
   scene: SpiderScene;
   /** The mode's session changed (first champion): the app shows it if evolve mode is on. */
   onSession(): void;
+  /** A run saved before the reload was found: the app shows the evolve view with the offer. */
+  onResumeOffer(): void;
 }
 
 export interface EvolveMode {
@@ -61,6 +63,8 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
   let saved: SavedRun | null = null;
   let store: RunStore | null = null;
   let sinceActivations = 0;
+  let shownChampion = -1;
+  let shownGeneration = -1;
 
   const workersDefault = defaultBrowserPoolSize();
   const controls = createEvolveControls(
@@ -91,32 +95,36 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
     history = e.history;
     championText = e.championText;
     plots.update(history);
-    if (e.champion) {
-      const c = e.champion;
+    // The replay shows this generation's best, on the very episode that scored it.
+    const best = e.generationChampion;
+    if (best) {
       const subject = {
-        genome: c.genome,
+        genome: best.genome,
         substrate: e.settings.substrate,
         controller: e.settings.controller,
         task: e.settings.task,
         runSeed: e.settings.seed,
-        generation: c.generation,
-        fitness: c.fitness,
+        generation: e.record.generation,
+        fitness: best.fitness,
         spider: e.settings.spider,
         sensors: e.settings.sensors,
         perturbation: e.settings.evaluation.perturbation,
       };
-      const same = replay && replay.current.genome.id === c.genome.id && replay.current.generation === c.generation;
       if (!replay) {
         replay = new ChampionReplay(subject);
         deps.onSession();
-      } else if (!same) {
+      } else {
         replay.replace(subject);
         if (core.current === replay) core.reset(); // the clock restarts with the new champion
       }
-      if (!same && e.championText) {
-        genome.set(parseGenomeFile(e.championText, 'champion'), e.championText, `champion of generation ${c.generation}`);
-      }
       controls.setReplayLabel(`replay: ${replay.label()}`);
+    }
+    // The genome views show the run's champion (best so far), as the download gives it.
+    const c = e.champion;
+    if (c && e.championText && (shownChampion !== c.genome.id || shownGeneration !== c.generation)) {
+      shownChampion = c.genome.id;
+      shownGeneration = c.generation;
+      genome.set(parseGenomeFile(e.championText, 'champion'), e.championText, `champion of generation ${c.generation}`);
     }
     if (store && driver.request) {
       void store
@@ -141,6 +149,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
   });
 
   const clear = (): void => {
+    shownChampion = shownGeneration = -1;
     history = [];
     championText = null;
     progress = { done: 0, total: 0 };
@@ -219,6 +228,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
       if (saved && status === 'idle') {
         const req = saved.settings as Partial<EvolveRequest>;
         controls.offerResume(saved.generation, req.task ? ` (${req.task}, population ${req.population}, seed ${req.seed})` : '');
+        deps.onResumeOffer();
       } else saved = null;
     })
     .catch((e: unknown) => genomePanel.say(`No autosave: ${(e as Error).message}`, true));

@@ -1,32 +1,22 @@
 /**
- * Runs an EvolutionRun in the browser over a pool of Web Workers, one generation at a time.
- * Pause aborts the generation under way; resume evaluates it again from the start, which gives
- * the same results (every evaluation is a pure function of genome, settings and seeds), so a
- * paused run ends exactly where an uninterrupted one would. The champion file is made the way
- * `cli train` makes it, so both give the same bytes for the same settings.
+ * The evolve view's run: src/app/evolve's EvolutionSession (EvolutionRun over a Web Worker pool,
+ * pause keeping finished evaluations, a checkpoint per generation, the champion file as
+ * `cli train` writes it), made from the view's request. A session's worker count is fixed, so each
+ * start or restore makes a fresh one with the requested workers.
  */
-import { championFileText } from '../../evolution/champion-file';
-import { makeCheckpoint, restoreCheckpoint } from '../../evolution/checkpoint';
-import { EvolutionRun, type GenomeEvaluator } from '../../evolution/evolution-run';
-import { createBrowserWorkerPool } from '../../evolution/browser-worker-endpoint';
-import type { GenomeEvaluation, GenomeJob } from '../../evolution/evaluate-genome';
+import { EvolutionSession } from '../evolve/evolution-session';
 import { defaultRunSettings, type RunSettings } from '../../evolution/run-settings';
 import type { EvolveBackend, EvolveEvents, EvolveRequest, EvolveStatus } from './evolve-backend';
 
-/** The trainer's provenance: the same front-end-independent text `cli train` writes. */
-export const CHAMPION_SOURCE = 'spider-evolution train';
-
+/** The run settings `cli train --task T --population P --seed S --seconds T` uses. */
 export function runSettingsFor(r: EvolveRequest): RunSettings {
   return defaultRunSettings(r.task, { seed: r.seed, populationSize: r.population, task: { seconds: r.seconds } });
 }
 
 export class RunDriver implements EvolveBackend {
-  private run: EvolutionRun | null = null;
-  private pool: GenomeEvaluator | null = null;
-  private abort: AbortController | null = null;
-  private loop: Promise<void> | null = null;
-  private statusNow: EvolveStatus = 'idle';
+  private session: EvolutionSession | null = null;
   private req: EvolveRequest | null = null;
+  private statusNow: EvolveStatus = 'idle';
 
   constructor(private readonly events: EvolveEvents) {}
 
@@ -38,80 +28,61 @@ export class RunDriver implements EvolveBackend {
   }
 
   async start(request: EvolveRequest): Promise<void> {
-    await this.reset();
-    this.begin(EvolutionRun.create(runSettingsFor(request)), request);
+    const settings = runSettingsFor(request); // throws on bad settings before anything changes
+    const s = await this.fresh(request);
+    await s.start(settings, request.generations);
   }
 
   async restore(checkpointText: string, request: EvolveRequest): Promise<void> {
-    await this.reset();
-    this.begin(restoreCheckpoint(checkpointText, 'autosaved run'), request);
+    const s = await this.fresh(request);
+    await s.restore(checkpointText, request.generations);
   }
 
   async pause(): Promise<void> {
-    if (this.statusNow !== 'running') return;
-    this.setStatus('paused');
-    this.abort?.abort(new Error('paused'));
-    await this.loop;
+    await this.session?.pause();
   }
 
   async resume(): Promise<void> {
-    if (this.statusNow !== 'paused' || !this.run) return;
-    this.setStatus('running');
-    this.loop = this.generations();
+    this.session?.resume();
   }
 
   async reset(): Promise<void> {
-    this.abort?.abort(new Error('reset'));
-    await this.loop;
-    await this.pool?.close();
-    this.pool = null;
-    this.run = null;
-    this.loop = null;
-    if (this.statusNow !== 'idle') this.setStatus('idle');
+    const s = this.session;
+    this.session = null;
+    await s?.reset();
+    this.setStatus('idle');
   }
 
-  private begin(run: EvolutionRun, request: EvolveRequest): void {
-    this.run = run;
+  private async fresh(request: EvolveRequest): Promise<EvolutionSession> {
+    await this.reset();
+    const s = new EvolutionSession({ workers: Math.max(1, request.workers) });
+    this.session = s;
     this.req = request;
-    this.pool = createBrowserWorkerPool<GenomeJob, GenomeEvaluation, RunSettings>({
-      handler: 'genome',
-      context: run.settings,
-      size: Math.max(1, request.workers),
+    s.on('state', (e) => {
+      if (this.session === s) this.setStatus(e.state, e.error);
     });
-    this.setStatus('running');
-    this.loop = this.generations();
-  }
-
-  private async generations(): Promise<void> {
-    const run = this.run!;
-    const pool = this.pool!;
-    const target = this.req!.generations;
-    while (this.statusNow === 'running' && run.generation < target) {
-      const abort = new AbortController();
-      this.abort = abort;
-      try {
-        const record = await run.step(pool, [{ onProgress: (d, t) => this.events.progress(d, t) }], abort.signal);
-        const champion = run.champion();
-        this.events.generation({
-          record,
-          history: run.history,
-          champion,
-          championText: champion ? championFileText(champion, run.settings, { source: CHAMPION_SOURCE }) : null,
-          settings: run.settings,
-          checkpoint: makeCheckpoint(run),
-          generation: run.generation,
-          target,
-        });
-      } catch (e) {
-        if (abort.signal.aborted) return; // paused or reset: the generation is evaluated again on resume
-        this.setStatus('error', e instanceof Error ? e.message : String(e));
-        return;
-      }
-    }
-    if (this.statusNow === 'running') this.setStatus('done');
+    s.on('progress', (e) => {
+      if (this.session === s) this.events.progress(e.done, e.total);
+    });
+    s.on('generation-end', (e) => {
+      if (this.session !== s) return;
+      this.events.generation({
+        record: e.record,
+        history: e.history,
+        champion: e.champion,
+        generationChampion: e.generationChampion,
+        championText: e.championText,
+        settings: s.settings!,
+        checkpoint: e.checkpoint,
+        generation: e.generation,
+        target: e.target,
+      });
+    });
+    return s;
   }
 
   private setStatus(s: EvolveStatus, error?: string): void {
+    if (s === this.statusNow && error === undefined) return;
     this.statusNow = s;
     this.events.status(s, error);
   }

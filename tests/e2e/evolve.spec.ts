@@ -1,0 +1,175 @@
+/**
+ * Evolve mode against the built site: a tiny run (population 8, 1 s episodes, one worker) advances
+ * generations, the plots gain points, the champion replay runs; the champion file the page offers
+ * for download matches what `cli train` writes for the same settings; a reload during a run offers
+ * to resume and resumes at the saved generation.
+ *
+ * Byte for byte needs both JavaScript engines to compute the same Math.exp, sin, cos, atan2, ...:
+ * Debian's Chromium 156 and Node 20 do not (measured: a few per cent of arguments differ in the
+ * last bit), so a fitness differs in its 7th digit. The test then checks everything else exactly
+ * and the numbers to 1e-4, and the strict test below is marked fixme on such an engine pair.
+ */
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import { expect, test, type Page } from '@playwright/test';
+import type { EvolutionRequest } from '../../src/app/test-hook';
+import { expectNoErrors, openApp, state, watchErrors } from './helpers';
+
+const run = promisify(execFile);
+
+/** Math results that differ between this Node and the page's engine (out of a fixed probe set). */
+const mathProbe = (): number[] => {
+  const out: number[] = [];
+  for (let i = 1; i <= 400; i++) {
+    const x = i * 0.0173 - 3.1;
+    out.push(Math.exp(x), Math.sin(x * 7), Math.cos(x * 7), Math.atan2(x, 0.7), Math.log(i * 0.37), Math.pow(i * 0.01, 2.7));
+  }
+  return out;
+};
+async function mathDifferences(page: Page): Promise<number> {
+  const theirs = await page.evaluate(mathProbe);
+  return mathProbe().filter((v, i) => v !== theirs[i]).length;
+}
+
+/** Every number in two parsed JSON values within `rel` of each other, and everything else equal. */
+function expectNearlyEqual(a: unknown, b: unknown, rel: number, path = '$'): void {
+  if (typeof a === 'number' && typeof b === 'number') {
+    if (Math.abs(a - b) > rel * Math.max(1, Math.abs(a), Math.abs(b))) throw new Error(`${path}: ${a} vs ${b}`);
+    return;
+  }
+  if (Array.isArray(a) && Array.isArray(b)) {
+    expect(a.length, `${path} length`).toBe(b.length);
+    a.forEach((v, i) => expectNearlyEqual(v, b[i], rel, `${path}[${i}]`));
+    return;
+  }
+  if (a && b && typeof a === 'object' && typeof b === 'object') {
+    expect(Object.keys(a), `${path} keys`).toEqual(Object.keys(b));
+    for (const k of Object.keys(a)) expectNearlyEqual((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k], rel, `${path}.${k}`);
+    return;
+  }
+  expect(a, path).toEqual(b);
+}
+
+function cliTrain(out: string): Promise<unknown> {
+  return run(
+    'npx',
+    ['tsx', 'src/cli/main.ts', 'train', '--task', RUN.task, '--population', String(RUN.population), '--generations', String(RUN.generations), '--seed', String(RUN.seed), '--seconds', String(RUN.seconds), '--workers', '0', '--out', out],
+    { cwd: process.cwd(), timeout: 200_000 },
+  );
+}
+const RUN: EvolutionRequest = { task: 'walk', population: 8, generations: 3, seed: 7, workers: 1, seconds: 1 };
+
+/** Waits until the hook reports at least `n` finished generations. */
+async function untilGeneration(page: Page, n: number, timeout = 150_000): Promise<void> {
+  await page.waitForFunction((n) => (window.__spider!.state().generation ?? -1) >= n, n, { timeout, polling: 250 });
+}
+
+test('a small run advances, plots its generations, replays its champion, and gives the cli train champion', async ({ page }, testInfo) => {
+  test.setTimeout(240_000);
+  const errors = watchErrors(page);
+  // The CLI run (serial, in this process's machine) starts now and is compared at the end.
+  const dir = mkdtempSync(join(tmpdir(), 'spider-e2e-'));
+  const out = join(dir, 'champion.json');
+  const cli = cliTrain(out);
+
+  await openApp(page, '/?quality=low');
+  const started = await page.evaluate((r) => window.__spider!.startEvolution(r), RUN);
+  expect(started.mode).toBe('evolve');
+  expect(started.evolution!.status).toBe('running');
+  await expect(page.locator('#evolve-panel')).toBeVisible();
+
+  await untilGeneration(page, 2);
+  const s = await state(page);
+  expect(s.bestFitness).not.toBeNull();
+  expect(s.evolution!.plotPoints.fitness).toBeGreaterThanOrEqual(2);
+  expect(s.evolution!.plotPoints.species).toBeGreaterThanOrEqual(2);
+  // uPlot drew the series: its canvases exist and the legend lists best/mean/median.
+  await expect(page.locator('#plot-fitness canvas')).toHaveCount(1);
+  await expect(page.locator('#plot-fitness')).toContainText('median');
+  await expect(page.locator('#plot-species canvas')).toHaveCount(1);
+
+  // The champion replay runs in the 3D view: its clock moves.
+  expect(s.evolution!.replay).not.toBeNull();
+  expect(s.controller).toMatch(/^champion g\d+$/);
+  const t0 = s.evolution!.replay!.time;
+  await page.waitForFunction((t0) => window.__spider!.state().evolution!.replay!.time > t0 + 0.1, t0, { timeout: 60_000 });
+  await expect(page.locator('#replay-label')).toContainText('fitness');
+  // The substrate view shows the champion with its connection count.
+  await expect(page.locator('#substrate-view canvas')).toHaveAttribute('data-connections', /^\d+$/);
+
+  await page.waitForFunction(() => window.__spider!.state().evolution!.status === 'done', undefined, { timeout: 150_000, polling: 250 });
+  const done = await state(page);
+  expect(done.generation).toBe(RUN.generations);
+
+  // What the page offers for download.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-champion')]);
+  const downloaded = readFileSync((await download.path())!, 'utf8');
+  expect(downloaded).toBe(await page.evaluate(() => window.__spider!.championFile()));
+
+  await cli;
+  const cliText = readFileSync(out, 'utf8');
+  const differs = await mathDifferences(page);
+  testInfo.annotations.push({
+    type: 'champion',
+    description: `${cliText.length} bytes, best fitness ${done.bestFitness}; byte-identical to cli train: ${downloaded === cliText}; engine Math differences: ${differs}/2400`,
+  });
+  if (differs === 0) expect(downloaded).toBe(cliText);
+  // The same champion (ids, genes, settings, generation), its numbers equal to 1e-4.
+  expectNearlyEqual(JSON.parse(downloaded), JSON.parse(cliText), 1e-4);
+  expectNoErrors(errors);
+});
+
+test('the browser champion file is byte for byte the cli train file', async ({ page }) => {
+  test.setTimeout(240_000);
+  await openApp(page, '/?quality=low');
+  const differs = await mathDifferences(page);
+  test.fixme(
+    differs > 0,
+    `this Chromium and this Node compute ${differs} of 2400 probe Math results (exp, sin, cos, atan2, log, pow) differently; ` +
+      'byte-identical files need engine-independent math in src/core and src/sim (or engines that agree)',
+  );
+  const dir = mkdtempSync(join(tmpdir(), 'spider-e2e-'));
+  const out = join(dir, 'champion.json');
+  const cli = cliTrain(out);
+  await page.evaluate((r) => window.__spider!.startEvolution(r), RUN);
+  await page.waitForFunction(() => window.__spider!.state().evolution!.status === 'done', undefined, { timeout: 200_000, polling: 250 });
+  const text = await page.evaluate(() => window.__spider!.championFile());
+  await cli;
+  expect(text).toBe(readFileSync(out, 'utf8'));
+});
+
+test('a reload during a run offers to resume, and resumes at the saved generation', async ({ page }) => {
+  test.setTimeout(240_000);
+  const errors = watchErrors(page);
+  await openApp(page, '/?quality=low');
+  await page.evaluate((r) => window.__spider!.startEvolution(r), { ...RUN, generations: 6, seed: 11 });
+  await untilGeneration(page, 1);
+  // Autosave happens right after each generation; give the write a moment to commit.
+  await page.waitForTimeout(500);
+  const before = await state(page);
+  const savedAt = before.generation!;
+
+  await page.reload();
+  await page.waitForFunction(() => window.__spider?.state().evolution?.resumeOffer != null, undefined, { timeout: 60_000 });
+  const offered = await state(page);
+  expect(offered.mode).toBe('evolve');
+  expect(offered.evolution!.status).toBe('idle');
+  // The offer is for a generation that was saved (the run may have finished one more before the reload).
+  const at = offered.evolution!.resumeOffer!.generation;
+  expect(at).toBeGreaterThanOrEqual(savedAt);
+  await expect(page.locator('#resume-offer')).toBeVisible();
+  await expect(page.locator('#resume-offer')).toContainText(`generation ${at}`);
+
+  await page.click('#resume-saved');
+  await page.waitForFunction(() => window.__spider!.state().evolution!.status === 'running', undefined, { timeout: 30_000 });
+  const resumed = await state(page);
+  expect(resumed.generation).toBe(at);
+  expect(resumed.evolution!.plotPoints.fitness).toBe(at);
+  await untilGeneration(page, at + 1);
+  expect((await state(page)).evolution!.error).toBeNull();
+  await page.evaluate(() => window.__spider!.evolution('reset'));
+  expectNoErrors(errors);
+});
