@@ -25,7 +25,8 @@ const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustne
   [--recurrent flush|keep]  network state between steps (default: each genome file's; flush for MultiNEAT)
   [--incoming reset|carry]  the incoming controller's state at a switch (default reset)
   [--blend SECONDS]         blend outputs over this time after a switch (default 0 = off)
-  responsiveness: [--cycles C (10)] [--phase-seconds T (5)] [--speed full|horizontal] [--seed S]
+  responsiveness: [--cycles C (10)] [--phase-seconds T (5)] [--speed full|horizontal] [--speed-window T (0.1)]
+                  [--hold T (0.5): the sustained response holds the threshold this long] [--seed S]
   robustness:     [--seeds N (10)] [--first-seed S (1)] [--minutes M (5)] [--solo-seconds T (60)]
   [--json]                  one JSON line instead of tables`;
 
@@ -132,6 +133,8 @@ export async function run(argv: string[]): Promise<number> {
         cycles: { type: 'string' },
         'phase-seconds': { type: 'string' },
         speed: { type: 'string' },
+        'speed-window': { type: 'string' },
+        hold: { type: 'string' },
         seed: { type: 'string' },
         seeds: { type: 'string' },
         'first-seed': { type: 'string' },
@@ -155,7 +158,7 @@ export async function run(argv: string[]): Promise<number> {
       for (const flag of flags) if (values[flag] !== undefined) throw new UsageError(`--${flag} is for the ${where} experiment`);
     };
     if (kind === 'responsiveness') only(['seeds', 'first-seed', 'minutes', 'solo-seconds'], 'robustness');
-    else only(['cycles', 'phase-seconds', 'speed', 'seed'], 'responsiveness');
+    else only(['cycles', 'phase-seconds', 'speed', 'speed-window', 'hold', 'seed'], 'responsiveness');
     choice('recurrent', values.recurrent, ['flush', 'keep'] as const);
     const switching = {
       incoming: choice('incoming', values.incoming, ['reset', 'carry'] as const) ?? 'reset',
@@ -169,6 +172,8 @@ export async function run(argv: string[]): Promise<number> {
         cycles: intArg('cycles', values.cycles, 10, 1, 1000),
         phaseSeconds: numberArg('phase-seconds', values['phase-seconds'], 5, 0.1, 600),
         speedKind: choice('speed', values.speed, ['full', 'horizontal'] as const) ?? 'full',
+        speedWindowSeconds: numberArg('speed-window', values['speed-window'], 0.1, 0, 10),
+        holdSeconds: numberArg('hold', values.hold, 0.5, 0, 60),
         seed: intArg('seed', values.seed, 0, 0),
       });
       const wall = (performance.now() - started) / 1000;
