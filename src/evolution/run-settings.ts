@@ -149,6 +149,8 @@ export interface RunSettingsOverrides {
   controller?: Partial<NetworkControllerSettings>;
   evaluation?: Partial<EvaluationSettings>;
   sensors?: StoredSensorSettings;
+  /** Fields of the task's thesis substrate to replace (e.g. a smaller maxWeight). */
+  substrate?: Partial<Substrate>;
   spider?: SpiderOptions;
 }
 
@@ -162,7 +164,7 @@ export function defaultRunSettings(task: TaskName, o: RunSettingsOverrides = {})
     seed: o.seed ?? 1,
     task: { ...o.task, task },
     neat,
-    substrate: stand ? THESIS_STANDER_SUBSTRATE : THESIS_SUBSTRATE,
+    substrate: { ...(stand ? THESIS_STANDER_SUBSTRATE : THESIS_SUBSTRATE), ...o.substrate },
     controller: { activationsPerStep: stand ? 4 : 8, recurrentState: 'flush', ...o.controller },
     evaluation: { ...o.evaluation },
     sensors: { ...o.sensors },

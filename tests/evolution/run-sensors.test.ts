@@ -1,5 +1,6 @@
 // Sensor settings travel from the run settings to every episode, into the champion file, and
-// from a genome file back into its replay (so that a champion evolved on a faster clock replays alone).
+// from a genome file back into its replay (so that a champion evolved on a faster clock replays
+// alone); substrate overrides replace fields of the thesis substrate.
 import { describe, expect, it } from 'vitest';
 import { parseGenomeFile } from '../../src/core/genome-io/genome-file';
 import { Activation } from '../../src/core/cppn/activation';
@@ -48,6 +49,15 @@ describe('run settings: sensors', () => {
     const fast = evaluateGenomeWith(prepareEvaluation(defaultRunSettings('walk', { task: SHORT, sensors: { clockRate: 12 } })), job);
     expect(thesis.trials[0]!.summary).toEqual(slow.trials[0]!.summary);
     expect(fast.trials[0]!.summary).not.toEqual(slow.trials[0]!.summary);
+  });
+});
+
+describe('run settings: substrate overrides', () => {
+  it('replace fields of the thesis substrate and are validated', () => {
+    const s = defaultRunSettings('stand', { substrate: { maxWeight: 0.25 } });
+    expect(s.substrate.maxWeight).toBe(0.25);
+    expect(s.substrate.inputs).toEqual(defaultRunSettings('stand').substrate.inputs);
+    expect(() => defaultRunSettings('walk', { substrate: { maxWeight: -1 } })).toThrow(/substrate: maxWeight/);
   });
 });
 
