@@ -174,15 +174,17 @@ export class TreeSolver {
         const c = this.childList[ci]!;
         const dc = dim[c]!;
         const eo = c * EL;
-        for (let r = 0; r < d; r++) {
-          for (let s = r; s < d; s++) {
-            let acc = 0;
-            for (let t = 0; t < dc; t++) acc += E[eo + t * d + r]! * L[eo + t * d + s]!;
-            D[o + r * d + s] = D[o + r * d + s]! - acc;
-            if (s !== r) D[o + s * d + r] = D[o + r * d + s]!;
+        // upper triangle only; E is sparse (point rows have one linear entry, axis rows none)
+        for (let t = 0; t < dc; t++) {
+          const et = eo + t * d;
+          for (let r = 0; r < d; r++) {
+            const e = E[et + r]!;
+            if (e === 0) continue;
+            for (let s = r; s < d; s++) D[o + r * d + s] = D[o + r * d + s]! - e * L[et + s]!;
           }
         }
       }
+      for (let r = 1; r < d; r++) for (let s = 0; s < r; s++) D[o + r * d + s] = D[o + s * d + r]!;
       cholesky(D, o, d, this.sign[i]!);
       const p = parentNode[i]!;
       if (p < 0) continue;
