@@ -146,6 +146,12 @@ export class AppCore {
     };
   }
 
+  /** Forgets the frame statistics (a benchmark starts its window). */
+  resetPerf(): void {
+    this.frames.reset();
+    this.intervals.reset();
+  }
+
   /** Counts resets and session swaps, so the view can tell that the spider jumped. */
   get restarts(): number {
     return this._restarts;

@@ -78,6 +78,8 @@ export interface SpiderHook {
   shareLink(): string | null;
   /** Frame work time and frame interval statistics (last ≤ 600 frames) and the real-time factor. */
   perf(): PerfState;
+  /** Forgets the frame statistics so far (a benchmark's window starts now). */
+  resetPerf(): void;
   /** Names setController accepts in the current mode. */
   controllers(): string[];
   setController(name: string): HookState;
@@ -138,6 +140,7 @@ export function createTestHook(core: AppCore, onFrame: (callback: () => void) =>
     genomeText: () => (extras ? extras.genomeText() : null),
     shareLink: () => (extras ? extras.shareLink() : null),
     perf: () => core.perf(),
+    resetPerf: () => core.resetPerf(),
     controllers: () => [...core.controllerNames],
     setController(name) {
       core.setController(name);

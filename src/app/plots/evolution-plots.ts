@@ -19,7 +19,7 @@ export interface EvolutionPlots {
   dispose(): void;
 }
 
-function makeChart(title: string, series: uPlot.Series[], parent: HTMLElement, width: number, height: number): uPlot {
+function makeChart(title: string, series: uPlot.Series[], parent: HTMLElement, width: number, height: number, legend = true): uPlot {
   const data: uPlot.AlignedData = [[], ...series.slice(1).map(() => [])];
   return new uPlot(
     {
@@ -29,7 +29,7 @@ function makeChart(title: string, series: uPlot.Series[], parent: HTMLElement, w
       series,
       scales: { x: { time: false } },
       axes: [{ label: 'generation', size: 36 }, { size: 44 }],
-      legend: { show: true, live: false },
+      legend: { show: legend, live: false },
       cursor: { show: true, drag: { x: false, y: false } },
     },
     data,
@@ -66,7 +66,8 @@ export function createEvolutionPlots(parent: HTMLElement, width = 320, height = 
       const c = SPECIES_COLOURS[k % SPECIES_COLOURS.length]!;
       series.push({ label: `s${ids[k]}`, stroke: c, fill: `${c}bb`, width: 1, points: { show: false } });
     }
-    species = makeChart('Species sizes (stacked)', series, speciesBox, width, height);
+    // No legend: species come and go by the dozen; the colours only tell neighbours apart.
+    species = makeChart('Species sizes (stacked)', series, speciesBox, width, height, false);
   };
 
   return {

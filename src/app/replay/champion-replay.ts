@@ -38,6 +38,8 @@ export class ChampionReplay implements SimSession {
   private failure: string | null = null;
   /** Completed replays of the current subject (the label shows it). */
   laps = 0;
+  /** Fitness the last completed replay scored (equals the subject's, the episode being the same). */
+  lastLapFitness: number | null = null;
 
   constructor(subject: ReplaySubject) {
     this.subject = subject;
@@ -84,6 +86,7 @@ export class ChampionReplay implements SimSession {
         return;
       }
       this.laps++;
+      this.lastLapFitness = r.fitness;
       this.build(); // the replay loops
     }
   }
@@ -103,6 +106,7 @@ export class ChampionReplay implements SimSession {
   replace(subject: ReplaySubject): void {
     this.subject = subject;
     this.laps = 0;
+    this.lastLapFitness = null;
     this.build();
   }
 
