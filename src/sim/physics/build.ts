@@ -92,6 +92,9 @@ export function buildWorld(m: Morphology, s: BuildSettings): BuiltWorld {
       upper: j.upper,
     });
     hinge.setStep(s.physicsDt, 1e7, s.jointRelaxation, s.jointRelaxation);
+    // As in Bullet, a hinge does not stop its two bodies colliding; the collision masks do (the
+    // thesis rig masks every parent-child pair). This also spares cannon a per-step scan.
+    hinge.collideConnected = true;
     hinge.lookaheadStepsPerSecond = 1 / s.physicsDt;
     world.addConstraint(hinge);
     return hinge;

@@ -110,7 +110,6 @@ export class SpiderHinge extends PointToPointConstraint {
     this.limited = spec.lower !== null && spec.upper !== null;
     this.lower = spec.lower ?? -Infinity;
     this.upper = spec.upper ?? Infinity;
-    this.collideConnected = false;
     spec.parent.quaternion.conjugate(_q).mult(spec.child.quaternion, this.rest0);
     this.rot1 = new AlignEquation(spec.child, spec.parent);
     this.rot2 = new AlignEquation(spec.child, spec.parent);
