@@ -8,8 +8,10 @@
  * module load and JIT warm-up are not timed), then the timed batches run in rounds, each round
  * timing every worker count once, so a change in the machine's load hits every count alike.
  * Quoted: the median over `--runs` rounds, the load average before and after, and the time a
- * 150-genome generation would take at that rate. The results of every pool are checked to be
- * identical (an evaluation is a pure function of genome, settings and seed).
+ * 150-genome generation would take at that rate. Also the CPU seconds per evaluation and the cores
+ * a batch really got (CPU ÷ wall time): on a shared, loaded machine these show whether a low
+ * speedup is the pool's overhead or the other processes. The results of every pool are checked to
+ * be identical (an evaluation is a pure function of genome, settings and seed).
  *
  *   npm run --silent bench:evolve -- --json     one JSON line
  *   npm run --silent bench:evolve                a table
@@ -91,6 +93,8 @@ async function main(): Promise<void> {
   const counts = Array.from({ length: maxWorkers }, (_, i) => i + 1);
   const pools = new Map<number, Pool>();
   const times = new Map<number, number[]>(counts.map((k) => [k, []]));
+  // CPU seconds the process (workers included) spent per batch: what the batch cost whatever the load.
+  const cpu = new Map<number, number[]>(counts.map((k) => [k, []]));
   let reference: string | null = null;
   let consistent = true;
   let failures = 0;
@@ -111,9 +115,12 @@ async function main(): Promise<void> {
     for (let r = 0; r < runs; r++) {
       // Alternate the order, so neither end of a round is always the more loaded one.
       for (const k of r % 2 === 0 ? counts : [...counts].reverse()) {
+        const c0 = process.cpuUsage();
         const t0 = performance.now();
         const out = await pools.get(k)!.evaluate(jobs);
         times.get(k)!.push((performance.now() - t0) / 1000);
+        const c = process.cpuUsage(c0);
+        cpu.get(k)!.push((c.user + c.system) / 1e6);
         check(out);
         if (r === 0 && k === 1) failures = [...out.values()].filter((o) => !o.ok).length;
       }
@@ -129,6 +136,9 @@ async function main(): Promise<void> {
         efficiency: round3(evalsPerSecond / (k * base)),
         generation150Seconds: round2(GENERATION_SIZE / evalsPerSecond),
         batchSeconds: ts.map(round3),
+        cpuSecondsPerEval: round3(median(cpu.get(k)!) / genomeCount),
+        /** CPU seconds ÷ wall seconds: the cores the batch really got (k on an idle machine). */
+        coresUsed: round2(median(cpu.get(k)!.map((c, i) => c / ts[i]!))),
       };
     });
     const result = {
@@ -153,12 +163,13 @@ async function main(): Promise<void> {
     process.stdout.write(
       `evolve bench: walk, ${seconds} s scored + ${prep} s preparation, ${genomeCount} genomes, median of ${runs} rounds, ${cores} cores\n` +
         `load average before ${result.loadAverageBefore.join(' ')}, after ${result.loadAverageAfter.join(' ')}; warm-up ${result.warmupSeconds} s\n\n` +
-        `workers  evals/s  speedup  efficiency  150-genome generation  batch seconds\n`,
+        `workers  evals/s  speedup  efficiency  150-genome generation  CPU s/eval  cores used  batch seconds\n`,
     );
     for (const row of rows) {
       process.stdout.write(
         `${String(row.workers).padStart(7)}  ${row.evalsPerSecond.toFixed(3).padStart(7)}  ${row.speedup.toFixed(2).padStart(7)}  ` +
-          `${row.efficiency.toFixed(2).padStart(10)}  ${`${row.generation150Seconds.toFixed(1)} s`.padStart(21)}  ${row.batchSeconds.join(' ')}\n`,
+          `${row.efficiency.toFixed(2).padStart(10)}  ${`${row.generation150Seconds.toFixed(1)} s`.padStart(21)}  ` +
+          `${row.cpuSecondsPerEval.toFixed(3).padStart(10)}  ${row.coresUsed.toFixed(2).padStart(10)}  ${row.batchSeconds.join(' ')}\n`,
       );
     }
     process.stdout.write(`\nresults identical across worker counts: ${consistent ? 'yes' : 'NO'}; failed evaluations: ${failures}\n`);
