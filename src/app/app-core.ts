@@ -34,6 +34,9 @@ export interface PerfState {
   work: FrameSummary;
   /** Wall time between frames, ms (1000 / frame rate), last ≤ 600 frames. */
   interval: FrameSummary;
+  /** The simulation-stepping part of the work, and the rest (scene, views, panel), ms per frame. */
+  sim: FrameSummary;
+  view: FrameSummary;
   realtimeFactor: number;
   /** Control steps skipped because a frame hit the per-frame step cap. */
   droppedSteps: number;
@@ -47,6 +50,9 @@ export class AppCore {
   private readonly speedMeter = new SpeedMeter(0.5);
   /** The frame loop records each frame's work time here (ms). */
   readonly frames = new FrameStats(600);
+  /** The frame loop's split of each frame's work: stepping the simulation, and drawing the views. */
+  readonly simWork = new FrameStats(600);
+  readonly viewWork = new FrameStats(600);
   private readonly intervals = new FrameStats(600);
   private readonly _sternum: Vec3Out = { x: 0, y: 0, z: 0 };
   private _health: string | null = null;
@@ -141,6 +147,8 @@ export class AppCore {
     return {
       work: this.frames.summary(),
       interval: this.intervals.summary(),
+      sim: this.simWork.summary(),
+      view: this.viewWork.summary(),
       realtimeFactor: this.rtf.value,
       droppedSteps: this.loop.droppedSteps,
     };
@@ -150,6 +158,8 @@ export class AppCore {
   resetPerf(): void {
     this.frames.reset();
     this.intervals.reset();
+    this.simWork.reset();
+    this.viewWork.reset();
   }
 
   /** Counts resets and session swaps, so the view can tell that the spider jumped. */

@@ -79,6 +79,7 @@ async function start(): Promise<void> {
         distance: drive.session.distance(),
         switches: drive.session.switches.length,
         notes: [...drive.notes],
+        experiment: drive.experiment(),
       },
       genome: g ? { id: g.file.genome.id, source: g.source, connections: g.connections, shownConnections: evolve.shownConnections() } : null,
       message: drive.message ?? genomePanel.message,
@@ -96,6 +97,10 @@ async function start(): Promise<void> {
       },
       evolution: (action) => evolve.action(action),
       championFile: () => evolve.championFile(),
+      runExperiment: (cycles) => {
+        modes.set('drive');
+        drive.runExperiment(cycles);
+      },
       genomeText: () => genome.value?.text ?? null,
       shareLink: () => evolve.shareLink(),
     }),
@@ -107,6 +112,7 @@ async function start(): Promise<void> {
   const frame = (wallTime: number, wallDt: number): void => {
     const t0 = performance.now();
     core.frame(wallTime, wallDt);
+    const t1 = performance.now();
     const restarted = core.restarts !== restarts;
     if (restarted) {
       restarts = core.restarts; // reset or a new session: snap the camera back to the spider
@@ -122,7 +128,10 @@ async function start(): Promise<void> {
     if (core.mode === 'drive') drive.update(speed, wallDt);
     evolve.update(wallDt);
     panel.update(wallDt);
-    core.frames.record(performance.now() - t0);
+    const t2 = performance.now();
+    core.frames.record(t2 - t0);
+    core.simWork.record(t1 - t0);
+    core.viewWork.record(t2 - t1);
     for (const cb of frameCallbacks) cb();
   };
   const loop = startFrameLoop((wallTime, wallDt) => {

@@ -29,6 +29,8 @@ export interface ExtraState {
     distance: number;
     switches: number;
     notes: string[];
+    /** The live switching experiment (null before one ran). */
+    experiment: { running: boolean; progress: number; lines: string[] } | null;
   };
   /** The selected genome (substrate view, download, share), or null. */
   genome: { id: number; source: string; connections: number; shownConnections: string | null } | null;
@@ -61,6 +63,8 @@ export interface HookExtras {
   evolution(action: 'pause' | 'resume' | 'reset' | 'resume-saved' | 'dismiss-saved'): Promise<void>;
   /** The champion file text the page offers for download (null before a champion). */
   championFile(): string | null;
+  /** Starts the live switching experiment in drive mode (cycles: walk+stand pairs). */
+  runExperiment(cycles?: number): void;
   /** The selected genome's canonical file text and share link (null when none). */
   genomeText(): string | null;
   shareLink(): string | null;
@@ -76,6 +80,7 @@ export interface SpiderHook {
   championFile(): string | null;
   genomeText(): string | null;
   shareLink(): string | null;
+  runExperiment(cycles?: number): HookState;
   /** Frame work time and frame interval statistics (last ≤ 600 frames) and the real-time factor. */
   perf(): PerfState;
   /** Forgets the frame statistics so far (a benchmark's window starts now). */
@@ -137,6 +142,11 @@ export function createTestHook(core: AppCore, onFrame: (callback: () => void) =>
       return state();
     },
     championFile: () => (extras ? extras.championFile() : null),
+    runExperiment(cycles) {
+      if (!extras) missing('runExperiment');
+      extras.runExperiment(cycles);
+      return state();
+    },
     genomeText: () => (extras ? extras.genomeText() : null),
     shareLink: () => (extras ? extras.shareLink() : null),
     perf: () => core.perf(),

@@ -7,7 +7,9 @@
  * (walk, population 12, 3 s episodes, workers = hardwareConcurrency − 1, the app's default), waits
  * for the first generation's champion replay to show (so the main thread steps a live physics
  * spider and draws it every frame), then measures a window: per frame, the main thread's work
- * (simulation steps + scene + panel + HUD, AppCore's FrameStats) and the interval between frames.
+ * (simulation steps + scene + panel + HUD, AppCore's FrameStats; split into stepping and views)
+ * and the interval between frames. A slow frame makes the next one step more (the loop catches up
+ * with wall time, up to 0.25 s), so on a starved machine the stepping part grows with the interval.
  * Each quality setting (?quality=high, ?quality=low) is measured in turn, in `--rounds` rounds;
  * medians over the rounds are quoted, with the load average (this machine is shared).
  *
@@ -45,6 +47,8 @@ const median = (xs: number[]): number => {
 interface Window {
   work: PerfState['work'];
   interval: PerfState['interval'];
+  sim: PerfState['sim'];
+  view: PerfState['view'];
   realtimeFactor: number;
   workers: number;
   generation: number | null;
@@ -82,7 +86,7 @@ async function main(): Promise<void> {
         const w = await page.evaluate(() => {
           const p = window.__spider!.perf();
           const s = window.__spider!.state();
-          return { work: p.work, interval: p.interval, realtimeFactor: p.realtimeFactor, generation: s.generation ?? null };
+          return { work: p.work, interval: p.interval, sim: p.sim, view: p.view, realtimeFactor: p.realtimeFactor, generation: s.generation ?? null };
         });
         results[quality]!.push({ ...w, workers });
         log(`  work p95 ${w.work.p95Ms.toFixed(1)} ms (median ${w.work.medianMs.toFixed(1)}), interval p95 ${w.interval.p95Ms.toFixed(1)} ms, ${w.work.frames} frames, rtf ${w.realtimeFactor.toFixed(2)}`);
@@ -101,6 +105,9 @@ async function main(): Promise<void> {
       {
         workP95Ms: median(ws.map((w) => w.work.p95Ms)),
         workMedianMs: median(ws.map((w) => w.work.medianMs)),
+        simP95Ms: median(ws.map((w) => w.sim.p95Ms)),
+        viewP95Ms: median(ws.map((w) => w.view.p95Ms)),
+        viewMedianMs: median(ws.map((w) => w.view.medianMs)),
         intervalP95Ms: median(ws.map((w) => w.interval.p95Ms)),
         intervalMedianMs: median(ws.map((w) => w.interval.medianMs)),
         frames: median(ws.map((w) => w.work.frames)),
@@ -117,7 +124,7 @@ async function main(): Promise<void> {
   }
   for (const [q, s] of Object.entries(summary)) {
     process.stdout.write(
-      `${q.padEnd(5)} work p95 ${s.workP95Ms.toFixed(1)} ms · median ${s.workMedianMs.toFixed(1)} ms · frame interval p95 ${s.intervalP95Ms.toFixed(1)} ms · ${s.frames} frames · rtf ${s.realtimeFactor.toFixed(2)} · ${s.workers} workers\n`,
+      `${q.padEnd(5)} work p95 ${s.workP95Ms.toFixed(1)} ms (sim ${s.simP95Ms.toFixed(1)}, views ${s.viewP95Ms.toFixed(1)}) · median ${s.workMedianMs.toFixed(1)} ms · frame interval p95 ${s.intervalP95Ms.toFixed(1)} ms · ${s.frames} frames · rtf ${s.realtimeFactor.toFixed(2)} · ${s.workers} workers\n`,
     );
   }
   process.stdout.write(`load average ${out.loadAverage.before.toFixed(1)} → ${out.loadAverage.after.toFixed(1)} (2 cores, shared)\n`);

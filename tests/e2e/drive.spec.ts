@@ -80,3 +80,24 @@ test('the HUD shows the keys; Left/Right say turning does not exist yet; Space s
   await expect(page.locator('#hud-speed')).toContainText('/s');
   expectNoErrors(errors);
 });
+
+test('the switching experiment runs live in drive mode and reports response times beside the thesis', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openApp(page, '/?quality=low');
+  await page.evaluate(() => window.__spider!.runExperiment(1)); // one walk→stand and one stand→walk switch
+  let s = await state(page);
+  expect(s.mode).toBe('drive');
+  expect(s.drive!.experiment!.running).toBe(true);
+  // 1 s preparation + walk, stand, walk phases of 5 s, stepped synchronously.
+  s = await page.evaluate(() => window.__spider!.step(60 + 900));
+  expect(s.drive!.experiment!.running).toBe(false);
+  expect(s.drive!.experiment!.lines).toHaveLength(4);
+  await page.evaluate(() => window.__spider!.frames(3));
+  await expect(page.locator('#experiment-result')).toContainText('walk→stand at 1');
+  await expect(page.locator('#experiment-result')).toContainText('thesis 0.65 s');
+  // Any drive key goes back to driving.
+  await page.locator('#stage canvas').click();
+  await page.keyboard.press('ArrowUp');
+  expect((await state(page)).controller).toMatch(/^(stand|walk)$/);
+  expectNoErrors(errors);
+});

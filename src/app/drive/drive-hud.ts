@@ -3,11 +3,20 @@
  * note line (stand-ins, "turning does not exist yet"), the speed strip chart with switch marks,
  * the key legend, and buttons to put the loaded genome into a slot. Plain DOM over the 3D view.
  */
-import type { DriveSession } from './drive-session';
+import type { SwitchMark } from './drive-session';
 import { DRIVE_LEGEND } from './drive-keys';
 import { SLOT_NAMES, type SlotName } from './champion-slots';
 import { SpeedHistory } from './speed-history';
 import { createSpeedStrip } from './speed-strip';
+
+/** What the HUD reads: the drive session, or the live experiment run with the same slots. */
+export interface HudSource {
+  readonly time: number;
+  readonly controllerName: string;
+  slotLabel(slot: SlotName): string;
+  distance(): number;
+  readonly switches: readonly SwitchMark[];
+}
 
 /** Text and the strip chart refresh at this period (wall seconds): layout is not free. */
 const REFRESH = 0.1;
@@ -18,7 +27,9 @@ export interface DriveHud {
   readonly element: HTMLElement;
   show(on: boolean): void;
   /** Per frame: the session, the speed read-out and the wall seconds since the last frame. */
-  update(session: DriveSession, speed: number, wallDt: number): void;
+  update(session: HudSource, speed: number, wallDt: number): void;
+  /** The experiment's line (progress, then results), or null to hide it. */
+  setExperiment(lines: readonly string[] | null): void;
   /** A message shown for a few seconds. */
   flash(text: string): void;
   /** Permanent notes (the bundled champions that are missing). */
@@ -34,7 +45,7 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: 
   return e;
 }
 
-export function createDriveHud(parent: HTMLElement, onAssign: (slot: SlotName) => void): DriveHud {
+export function createDriveHud(parent: HTMLElement, onAssign: (slot: SlotName) => void, onExperiment: () => void): DriveHud {
   const root = el('section', 'hud');
   root.id = 'drive-hud';
   root.setAttribute('aria-label', 'drive mode');
@@ -66,7 +77,16 @@ export function createDriveHud(parent: HTMLElement, onAssign: (slot: SlotName) =
     return b;
   });
   assign.append(assignLabel, ...buttons);
-  root.append(title, controller, numbers, strip.canvas, flashEl, notesEl, legend, assign);
+  const experiment = el('div', 'hud-experiment');
+  const experimentButton = el('button', '', 'Run the switching experiment live');
+  experimentButton.type = 'button';
+  experimentButton.id = 'run-experiment';
+  experimentButton.title = 'walk and stand alternate every 5 s; response times at the thesis thresholds';
+  experimentButton.addEventListener('click', () => onExperiment());
+  const experimentOut = el('div', 'hud-experiment-out');
+  experimentOut.id = 'experiment-result';
+  experiment.append(experimentButton, experimentOut);
+  root.append(title, controller, numbers, strip.canvas, flashEl, notesEl, legend, assign, experiment);
   parent.appendChild(root);
 
   const history = new SpeedHistory(20);
@@ -89,11 +109,14 @@ export function createDriveHud(parent: HTMLElement, onAssign: (slot: SlotName) =
       if (since < REFRESH || root.hidden) return;
       since = 0;
       const slot = session.controllerName as SlotName;
-      const text = `controller: ${slot} — ${session.fill(slot).label}`;
+      const text = `controller: ${slot} — ${session.slotLabel(slot)}`;
       if (text !== lastController) controller.textContent = lastController = text;
       speedEl.textContent = `${speed.toFixed(2)} /s`;
       distEl.textContent = session.distance().toFixed(2);
       strip.draw(history, session.switches);
+    },
+    setExperiment(lines) {
+      experimentOut.replaceChildren(...(lines ?? []).map((l) => el('p', '', l)));
     },
     flash(text) {
       flashEl.textContent = text;

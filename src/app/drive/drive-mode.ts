@@ -8,6 +8,7 @@ import { genomeFill, SLOT_NAMES, type BundledChampions, type SlotName } from './
 import { bindDriveKeys, type DriveAction } from './drive-keys';
 import { createDriveHud, type DriveHud } from './drive-hud';
 import { DriveSession } from './drive-session';
+import { controllerPair, describeResponsiveness, ExperimentSession } from './experiment-session';
 
 export const TURN_MESSAGE = 'Turning controllers do not exist yet: only walk (↑) and stand (↓) for now.';
 
@@ -22,6 +23,10 @@ export interface DriveMode {
   assignSelected(slot: SlotName): string;
   /** The last action's message (turning, assignment), for the test hook. */
   readonly message: string | null;
+  /** The live experiment: starts it (cycles default to the thesis's 10). */
+  runExperiment(cycles?: number): void;
+  /** The live experiment's state, or null when none ran. */
+  experiment(): { running: boolean; progress: number; lines: string[] } | null;
   readonly notes: readonly string[];
 }
 
@@ -42,11 +47,29 @@ export function createDriveMode(parent: HTMLElement, core: AppCore, champions: B
     say(`${g.source} now drives the ${slot} slot.`);
     return message!;
   };
-  const hud = createDriveHud(parent, (slot) => assignSelected(slot));
+  let experiment: ExperimentSession | null = null;
+  let reported = false;
+  const runExperiment = (cycles = 10): void => {
+    experiment = new ExperimentSession(controllerPair(session.allFills), { cycles });
+    reported = false;
+    core.setSession(experiment, 'drive');
+    core.play();
+    say('Experiment: walk and stand alternate every 5 s; press any drive key to go back to driving.');
+  };
+  const hud = createDriveHud(
+    parent,
+    (slot) => assignSelected(slot),
+    () => runExperiment(),
+  );
   hud.setNotes(champions.notes);
   genome.onChange((g) => hud.setAssignable(g ? g.source : null));
 
   const act = (action: DriveAction): void => {
+    if (experiment && core.current === experiment) {
+      core.setSession(session, 'drive'); // any key ends the experiment's show
+      core.play();
+      return;
+    }
     if (core.current !== session) return;
     switch (action) {
       case 'walk':
@@ -72,7 +95,21 @@ export function createDriveMode(parent: HTMLElement, core: AppCore, champions: B
       hud.show(on);
     },
     update(speed, wallDt) {
-      hud.update(session, speed, wallDt);
+      const showing = experiment && core.current === experiment ? experiment : null;
+      hud.update(showing ?? session, speed, wallDt);
+      if (showing && !reported) {
+        const r = showing.result;
+        if (r) {
+          reported = true;
+          hud.setExperiment(describeResponsiveness(r));
+        } else hud.setExperiment([`experiment running: ${(showing.progress * 100).toFixed(0)} %`]);
+      }
+    },
+    runExperiment,
+    experiment() {
+      if (!experiment) return null;
+      const r = experiment.result;
+      return { running: r === null, progress: experiment.progress, lines: r ? describeResponsiveness(r) : [] };
     },
     assignSelected,
     get message() {

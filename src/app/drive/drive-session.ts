@@ -74,6 +74,13 @@ export class DriveSession implements SimSession {
   fill(slot: SlotName): SlotFill {
     return this.fills[slot];
   }
+  slotLabel(slot: SlotName): string {
+    return this.fills[slot].label;
+  }
+  /** What fills both slots now. */
+  get allFills(): Record<SlotName, SlotFill> {
+    return { ...this.fills };
+  }
   /** Switches since the last reset, oldest first. */
   get switches(): readonly SwitchMark[] {
     return this.marks;

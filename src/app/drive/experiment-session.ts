@@ -1,0 +1,120 @@
+/**
+ * The "run experiment live" session: src/control's responsiveness run (walk and stand alternating
+ * every 5 s, the thesis's first switching experiment) with the drive slots' controllers, stepped
+ * by the app's loop like any session, analysed by src/control when it ends. The HUD's strip chart
+ * marks every switch, as in drive mode.
+ */
+import { analyseResponsiveness, responsivenessRun, type ResponsivenessResult } from '../../control/responsiveness';
+import { responsivenessSettings, type ResponsivenessSettings, type ResponsivenessSettingsInput } from '../../control/settings';
+import type { ControllerPair, SwitchingRun } from '../../control/switching-run';
+import type { Vec3Out } from '../../sim/spider-api';
+import type { SimSession } from '../session';
+import type { SlotFill, SlotName } from './champion-slots';
+import type { SwitchMark } from './drive-session';
+
+/** The thesis's response times (s) by switch and threshold. */
+export const THESIS_RESPONSE_TIMES: Readonly<Record<string, number>> = {
+  'walk-to-stand 1': 0.41,
+  'walk-to-stand 0.1': 1.54,
+  'stand-to-walk 0.5': 0.09,
+  'stand-to-walk 1.5': 0.65,
+};
+
+export function controllerPair(fills: Record<SlotName, SlotFill>): ControllerPair {
+  const spec = (f: SlotFill) => ({ label: f.label, create: f.make, ...(f.sensors ? { sensors: f.sensors } : {}) });
+  return { stand: spec(fills.stand), walk: spec(fills.walk) };
+}
+
+export class ExperimentSession implements SimSession {
+  readonly settings: ResponsivenessSettings;
+  private run: SwitchingRun;
+  private readonly start: Vec3Out = { x: 0, y: 0, z: 0 };
+  private readonly p: Vec3Out = { x: 0, y: 0, z: 0 };
+  private resultNow: ResponsivenessResult | null = null;
+  private failure: string | null = null;
+
+  constructor(
+    private readonly pair: ControllerPair,
+    input: ResponsivenessSettingsInput = {},
+  ) {
+    this.settings = responsivenessSettings(input);
+    this.run = responsivenessRun(pair, this.settings);
+    this.run.episode.spider.sternumPosition(this.start);
+  }
+
+  get controlDt(): number {
+    return this.run.dt;
+  }
+  get time(): number {
+    return this.run.episode.spider.time;
+  }
+  get controllerName(): string {
+    return this.run.switcher.active;
+  }
+  get bodyCount(): number {
+    return this.run.episode.spider.bodyCount;
+  }
+  get phase(): string {
+    return this.run.episode.phase;
+  }
+  get done(): boolean {
+    return this.run.done;
+  }
+  /** Scored fraction of the schedule, 0..1. */
+  get progress(): number {
+    return this.run.stepCount / this.run.totalSteps;
+  }
+  get result(): ResponsivenessResult | null {
+    return this.resultNow;
+  }
+  slotLabel(slot: SlotName): string {
+    return this.pair[slot].label;
+  }
+  distance(): number {
+    this.run.episode.spider.sternumPosition(this.p);
+    return Math.hypot(this.p.x - this.start.x, this.p.z - this.start.z);
+  }
+  /** Switches so far, at their spider times (the preparation second included). */
+  get switches(): readonly SwitchMark[] {
+    const prep = this.run.episode.settings.preparationSeconds;
+    return this.run
+      .phases()
+      .slice(1)
+      .map((ph) => ({ time: prep + ph.start * this.run.dt, slot: ph.role }));
+  }
+
+  step(): void {
+    if (this.resultNow || this.failure) return;
+    if (!this.run.step() && this.run.done) {
+      if (this.run.end !== 'completed') this.failure = `${this.run.end}: ${this.run.reason ?? ''}`;
+      this.resultNow = analyseResponsiveness(this.run, this.pair, this.settings);
+    }
+  }
+  readBodyPoses(out: Float64Array): void {
+    this.run.episode.spider.readBodyPoses(out);
+  }
+  sternumPosition(out: Vec3Out): Vec3Out {
+    return this.run.episode.spider.sternumPosition(out);
+  }
+  health(): string | null {
+    return this.failure;
+  }
+  /** Starts the experiment again from a fresh spider. */
+  reset(): void {
+    this.run = responsivenessRun(this.pair, this.settings);
+    this.run.episode.spider.sternumPosition(this.start);
+    this.resultNow = null;
+    this.failure = null;
+  }
+}
+
+/** One line per threshold: our first-crossing mean (reached/switches) beside the thesis's. */
+export function describeResponsiveness(r: ResponsivenessResult): string[] {
+  return r.thresholds.map((t) => {
+    const key = `${t.switch} ${t.threshold}`;
+    const s = t.first;
+    const ours = s.mean === null ? 'never reached' : `${s.mean.toFixed(2)} s`;
+    const thesis = THESIS_RESPONSE_TIMES[key];
+    return `${t.switch.replace('-to-', '→')} at ${t.threshold}: ${ours} (${s.reached}/${s.reached + s.missed})${thesis !== undefined ? ` · thesis ${thesis} s` : ''}`;
+  });
+}
