@@ -60,7 +60,7 @@ async function openViews(page: Page, hash = ''): Promise<void> {
   );
   await page.goto(`/views-test.html${hash}`);
   await page.addScriptTag({ content: code, type: 'module' });
-  await page.waitForFunction(() => window.__viewsDemo !== undefined, undefined, { timeout: 30_000 });
+  await page.waitForFunction(() => window.__viewsDemo !== undefined, undefined, { timeout: 60_000 });
 }
 
 /** Standard deviation of a canvas's pixels (read back scaled down): 0 for a blank canvas. */
@@ -179,6 +179,7 @@ test('a share link opened in a new page yields the same genome', async ({ page, 
   );
   const hash = (await page.evaluate(() => window.__viewsDemo!.shareHash()))!;
   expect(hash).toMatch(/^#g1=[A-Za-z0-9_-]+$/);
+  await page.close(); // the machine is shared: one animating page at a time
   const other = await context.newPage();
   await openViews(other, hash);
   await expect(other.locator(SUBSTRATE)).toHaveAttribute('data-connections', '9639');
@@ -189,6 +190,94 @@ test('a share link opened in a new page yields the same genome', async ({ page, 
   }, hash);
   expect(broken).toMatch(/^share link: /);
   await expect(other.locator(SUBSTRATE)).toHaveAttribute('data-connections', '9639');
+});
+
+test('genomes come in by file input and drag and drop, and go out as a download and a copied link', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openViews(page);
+  const input = page.locator('input[data-role="genome-file-input"]');
+  // a MultiNEAT genome with its substrate file, chosen together
+  await input.setInputFiles([
+    { name: 'StandingChampion.genome', mimeType: 'text/plain', buffer: Buffer.from(fixture('StandingChampion.genome')) },
+    { name: 'StandingChampion.substrate', mimeType: 'text/plain', buffer: Buffer.from(fixture('StandingChampion.substrate')) },
+  ]);
+  await expect(page.locator(SUBSTRATE)).toHaveAttribute('data-connections', '2088');
+
+  // drop a corrupt file: a message, the stander stays; then drop the walker
+  const drop = async (name: string, text: string): Promise<void> => {
+    await page.evaluate(
+      ([n, t]) => {
+        const dt = new DataTransfer();
+        dt.items.add(new File([t!], n!, { type: 'text/plain' }));
+        const target = document.getElementById('views-demo')!;
+        for (const type of ['dragenter', 'dragover', 'drop']) target.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+      },
+      [name, text],
+    );
+  };
+  await drop('corrupt.json', '{"format": "spider-evolution/genome", "version": 1, "genome": ');
+  await expect(page.locator('#views-message')).toHaveText(/^corrupt\.json: line 1, column \d+: truncated JSON/);
+  await expect(page.locator(SUBSTRATE)).toHaveAttribute('data-connections', '2088');
+  await drop('WalkingChampion.genome', fixture('WalkingChampion.genome'));
+  await expect(page.locator(SUBSTRATE)).toHaveAttribute('data-connections', '9639');
+  await expect(page.locator('#views-demo')).not.toHaveClass(/genome-drop-active/);
+
+  const [download] = await Promise.all([page.waitForEvent('download'), page.evaluate(() => window.__viewsDemo!.download())]);
+  expect(download.suggestedFilename()).toBe('genome-42616-gen0.json');
+  const saved = readFileSync((await download.path())!, 'utf8');
+  expect(JSON.parse(saved).genome.id).toBe(42616);
+  expect(await page.evaluate(() => window.__viewsDemo!.copyShareLink())).toBe(true);
+  const copied = await page.evaluate(() => navigator.clipboard.readText());
+  expect(copied).toMatch(/\/views-test\.html#g1=[A-Za-z0-9_-]+$/);
+  // the downloaded file and the copied link carry the same genome file, byte for byte
+  const fromLink = await page.evaluate((url) => {
+    const r = window.__viewsDemo!.loadShareHash(new URL(url).hash);
+    return r && r.ok ? r.text : null;
+  }, copied);
+  expect(fromLink).toBe(saved);
+});
+
+test('the canvases follow their container and the pixel ratio, and skip drawing while hidden', async ({ browser }) => {
+  const context = await browser.newContext({ deviceScaleFactor: 2 });
+  const page = await context.newPage();
+  await openViews(page);
+  await page.evaluate(
+    ([genome, substrate]) => window.__viewsDemo!.load(genome!, 'WalkingChampion.genome', substrate),
+    [fixture('WalkingChampion.genome'), fixture('WalkingChampion.substrate')],
+  );
+  await nextFrames(page, 2);
+  const backing = (sel: string) =>
+    page.evaluate((q) => {
+      const c = document.querySelector<HTMLCanvasElement>(q)!;
+      return { w: c.width, h: c.height, cssW: c.clientWidth, cssH: c.clientHeight };
+    }, sel);
+  for (const sel of [SUBSTRATE, CPPN]) {
+    const b = await backing(sel);
+    expect(b.w).toBe(Math.round(b.cssW * 2));
+    expect(b.h).toBe(Math.round(b.cssH * 2));
+  }
+  await page.setViewportSize({ width: 900, height: 700 });
+  await page.waitForFunction((q) => document.querySelector<HTMLCanvasElement>(q)!.width === document.querySelector<HTMLCanvasElement>(q)!.clientWidth * 2 && document.querySelector<HTMLCanvasElement>(q)!.clientWidth < 900, SUBSTRATE);
+  expect(await canvasSpread(page, SUBSTRATE)).toBeGreaterThan(8);
+  // hidden: no drawing, and the backing store is left alone; shown again: drawn at its size
+  const before = await backing(SUBSTRATE);
+  const hidden = await page.evaluate((q) => {
+    const c = document.querySelector<HTMLCanvasElement>(q)!;
+    document.getElementById('views-demo')!.style.display = 'none';
+    window.__viewsDemo!.substrate.setActivations(new Float64Array(168).fill(0.5));
+    window.__viewsDemo!.cppn.render();
+    return { w: c.width, h: c.height, styleHeight: c.style.height };
+  }, SUBSTRATE);
+  expect(hidden).toEqual({ w: before.w, h: before.h, styleHeight: '' });
+  await page.evaluate(() => {
+    document.getElementById('views-demo')!.style.display = '';
+  });
+  await nextFrames(page, 3);
+  const b = await backing(SUBSTRATE);
+  expect(b.w).toBe(b.cssW * 2);
+  expect(b.cssH).toBeGreaterThan(100);
+  expect(await canvasSpread(page, SUBSTRATE)).toBeGreaterThan(8);
+  await context.close();
 });
 
 test('IndexedDB: the run autosave overwrites, reloads after a page reload, clears; named genomes', async ({ page }) => {

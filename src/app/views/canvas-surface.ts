@@ -20,24 +20,28 @@ export class CanvasSurface {
     this.observer?.observe(canvas);
   }
 
-  /** Re-measures; true when the size or the pixel ratio changed (the backing store was reset). */
-  measure(): boolean {
+  /**
+   * Re-measures: 'hidden' when the canvas has no box (display: none, a closed panel: nothing to
+   * draw), 'changed' when the size or pixel ratio changed (the backing store was reset), else 'same'.
+   */
+  measure(): 'hidden' | 'changed' | 'same' {
     const dpr = (typeof window !== 'undefined' && window.devicePixelRatio) || 1;
-    let w = this.canvas.clientWidth;
+    const w = this.canvas.clientWidth;
     let h = this.canvas.clientHeight;
-    if (w < 10) w = 600;
-    if (h < 10) {
+    if (w === 0) return 'hidden';
+    if (h < 10 && !this.canvas.style.height) {
       // no height from CSS: pick one from the width (and keep it, so layout does not feed back)
       h = Math.round(w * this.fallbackAspect);
       this.canvas.style.height = `${h}px`;
     }
-    if (w === this.width && h === this.height && dpr === this.dpr) return false;
+    if (h === 0) return 'hidden';
+    if (w === this.width && h === this.height && dpr === this.dpr) return 'same';
     this.width = w;
     this.height = h;
     this.dpr = dpr;
     this.canvas.width = Math.round(w * dpr);
     this.canvas.height = Math.round(h * dpr);
-    return true;
+    return 'changed';
   }
 
   /** An offscreen canvas of the same backing size, drawn in CSS pixels. */

@@ -73,7 +73,7 @@ export class CppnView {
 
   render(): void {
     if (this.destroyed) return;
-    this.surface.measure();
+    if (this.surface.measure() === 'hidden') return;
     const { width, height } = this.surface;
     const g = this.surface.context();
     g.fillStyle = VIEW_COLORS.background;

@@ -10,15 +10,15 @@
  *   view.setNetwork(decodedNetwork);            // NetworkData | null
  *   view.setActivations(controller.network.values); // each frame (network order)
  */
-import { LINK_CLASS_NAMES, type Substrate } from '../../core/hyperneat/substrate';
+import type { Substrate } from '../../core/hyperneat/substrate';
 import type { NetworkData } from '../../core/network/network-data';
 import { CanvasSurface, VIEW_FONT } from './canvas-surface';
-import { activationFillIndex, activationFills, formatCount, rgba, VIEW_COLORS } from './palette';
+import { activationFillIndex, activationFills, rgba, VIEW_COLORS } from './palette';
 import { describeNode, layoutSubstrate, nodeAt, type SubstrateLayout } from './substrate-layout';
+import { drawLabels, drawLinks, drawPanels, planHeader, traceLink, type HeaderItem } from './substrate-paint';
 import {
   defaultLinkFilters,
   flattenLinks,
-  LINK_CLASS_LABELS,
   linksOfNode,
   mergeLinkFilters,
   nodeDegree,
@@ -42,19 +42,9 @@ export interface SubstrateViewOptions {
   onSummary?(summary: ConnectionSummary): void;
 }
 
-const BUCKETS = 8;
 const FILL_STEPS = 200;
 const BOTTOM_MARGIN = 38;
 
-interface HeaderItem {
-  text: string;
-  x: number;
-  y: number;
-  font: string;
-  color: string;
-  align: CanvasTextAlign;
-  strike: boolean;
-}
 
 export class SubstrateView {
   private substrate: Substrate;
@@ -67,6 +57,8 @@ export class SubstrateView {
   private baseLayer: HTMLCanvasElement | undefined;
   private linkLayer: HTMLCanvasElement | undefined;
   private labelLayer: HTMLCanvasElement | undefined;
+  /** base + links + labels in one, so an unfocused frame copies one image. */
+  private staticLayer: HTMLCanvasElement | undefined;
   private header: HeaderItem[] = [];
   private layersStale = true;
   private activations: Float64Array;
@@ -163,21 +155,28 @@ export class SubstrateView {
   /** Draws now (normally done on the next animation frame after a change). */
   render(): void {
     if (this.destroyed) return;
-    if (this.surface.measure() || !this.layout) this.layersStale = true;
+    const size = this.surface.measure();
+    if (size === 'hidden') return; // drawn again when it shows (the ResizeObserver fires)
+    if (size === 'changed' || !this.layout) this.layersStale = true;
     const g = this.surface.context();
     if (this.layersStale) {
-      const top = this.planHeader(g, this.surface.width);
+      const plan = planHeader(g, this.surface.width, this.summary, this.title, this.links !== null);
+      this.header = plan.items;
+      const top = plan.height;
       this.layout = layoutSubstrate(this.substrate, this.surface.width, this.surface.height, { top, bottom: BOTTOM_MARGIN });
       this.drawLayers();
     }
     const layout = this.layout!;
     const focus = this.selected >= 0 ? this.selected : this.hovered;
     g.setTransform(1, 0, 0, 1, 0, 0);
-    g.drawImage(this.baseLayer!, 0, 0);
-    g.globalAlpha = focus >= 0 ? 0.22 : 1;
-    g.drawImage(this.linkLayer!, 0, 0);
-    g.globalAlpha = 1;
-    g.drawImage(this.labelLayer!, 0, 0);
+    if (focus < 0) g.drawImage(this.staticLayer!, 0, 0);
+    else {
+      g.drawImage(this.baseLayer!, 0, 0);
+      g.globalAlpha = 0.22; // the focused node's links stand out over the rest
+      g.drawImage(this.linkLayer!, 0, 0);
+      g.globalAlpha = 1;
+      g.drawImage(this.labelLayer!, 0, 0);
+    }
     g.setTransform(this.surface.dpr, 0, 0, this.surface.dpr, 0, 0);
     if (focus >= 0) this.drawFocusLinks(g, focus);
     this.drawNodes(g, layout, focus);
@@ -191,7 +190,7 @@ export class SubstrateView {
     this.canvas.removeEventListener('pointermove', this.onPointerMove);
     this.canvas.removeEventListener('pointerleave', this.onPointerLeave);
     this.canvas.removeEventListener('click', this.onClick);
-    for (const layer of [this.baseLayer, this.linkLayer, this.labelLayer]) if (layer) layer.width = layer.height = 0;
+    for (const layer of [this.baseLayer, this.linkLayer, this.labelLayer, this.staticLayer]) if (layer) layer.width = layer.height = 0;
   }
 
   private nodeCount(): number {
@@ -228,145 +227,13 @@ export class SubstrateView {
     this.baseLayer = this.surface.layer(this.baseLayer);
     this.linkLayer = this.surface.layer(this.linkLayer);
     this.labelLayer = this.surface.layer(this.labelLayer);
-    this.drawBase(this.baseLayer.getContext('2d')!, this.layout!);
-    this.drawLabels(this.labelLayer.getContext('2d')!, this.layout!);
-    const g = this.linkLayer.getContext('2d')!;
-    g.clearRect(0, 0, this.surface.width, this.surface.height);
-    if (!this.links) return;
-    const { links, mask } = this;
-    const scale = links.maxAbsWeight > 0 ? links.maxAbsWeight : this.substrate.maxWeight;
-    // many faint links read better than a few: fade with the number shown
-    const density = Math.min(1, Math.max(0.3, Math.sqrt(2000 / Math.max(1, this.summary.visible))));
-    g.lineCap = 'round';
-    for (let sign = 0; sign < 2; sign++) {
-      for (let b = 0; b < BUCKETS; b++) {
-        const f = (b + 0.5) / BUCKETS;
-        g.beginPath();
-        let any = false;
-        for (let e = 0; e < links.count; e++) {
-          if (!mask[e]) continue;
-          const w = links.weight[e]!;
-          if ((w < 0 ? 1 : 0) !== sign) continue;
-          if (Math.min(BUCKETS - 1, Math.floor((Math.abs(w) / scale) * BUCKETS)) !== b) continue;
-          this.tracePath(g, links.source[e]!, links.target[e]!);
-          any = true;
-        }
-        if (!any) continue;
-        g.strokeStyle = rgba(sign === 0 ? VIEW_COLORS.positive : VIEW_COLORS.negative, density * (0.05 + 0.6 * f ** 1.3));
-        g.lineWidth = 0.5 + 1.8 * f;
-        g.stroke();
-      }
-    }
-  }
-
-  /** Adds one link to the current path: a curve bowing to its left (so a→b and b→a part), a ring for a self-loop. */
-  private tracePath(g: CanvasRenderingContext2D, s: number, t: number): void {
-    const { nodeX, nodeY, radius } = this.layout!;
-    const x1 = nodeX[s]!;
-    const y1 = nodeY[s]!;
-    if (s === t) {
-      g.moveTo(x1 + radius * 1.6, y1);
-      g.arc(x1, y1, radius * 1.6, 0, Math.PI * 2);
-      return;
-    }
-    const x2 = nodeX[t]!;
-    const y2 = nodeY[t]!;
-    const dx = x2 - x1;
-    const dy = y2 - y1;
-    // bow to the left of the direction; the apex sits at most ~20 px off the chord
-    const len = Math.hypot(dx, dy) || 1;
-    const k = Math.min(len * 0.22, 40) / len;
-    g.moveTo(x1, y1);
-    g.quadraticCurveTo((x1 + x2) / 2 + dy * k, (y1 + y2) / 2 - dx * k, x2, y2);
-  }
-
-  private drawBase(g: CanvasRenderingContext2D, layout: SubstrateLayout): void {
-    g.fillStyle = VIEW_COLORS.background;
-    g.fillRect(0, 0, layout.width, layout.height);
-    g.fillStyle = VIEW_COLORS.panel;
-    g.strokeStyle = VIEW_COLORS.panelBorder;
-    g.lineWidth = 1;
-    for (const p of layout.panels) {
-      g.beginPath();
-      g.roundRect(p.x + 0.5, p.y + 0.5, p.w - 1, p.h - 1, 6);
-      g.fill();
-      g.stroke();
-    }
-  }
-
-  /** Text over the links: header, panel titles, row and column labels. */
-  private drawLabels(g: CanvasRenderingContext2D, layout: SubstrateLayout): void {
-    g.clearRect(0, 0, layout.width, layout.height);
-    g.textBaseline = 'alphabetic';
-    for (const h of this.header) {
-      g.font = h.font;
-      g.fillStyle = h.color;
-      g.textAlign = h.align;
-      g.fillText(h.text, h.x, h.y);
-      if (h.strike) g.fillRect(h.x, h.y - 4, g.measureText(h.text).width, 1);
-    }
-    g.font = `600 11px ${VIEW_FONT}`;
-    g.fillStyle = VIEW_COLORS.mutedText;
-    g.textAlign = 'left';
-    for (const p of layout.panels) {
-      const z = (p.layer === 0 ? this.substrate.inputs : p.layer === 1 ? this.substrate.outputs : this.substrate.hidden)[0]?.[2];
-      g.fillText(`${p.title}${z !== undefined ? `  z = ${z}` : ''}`, p.x + 4, p.y - 5);
-    }
-    g.font = `11px ${VIEW_FONT}`;
-    g.textAlign = 'right';
-    g.textBaseline = 'middle';
-    for (const r of layout.rowLabels) g.fillText(r.text, layout.panels[0]!.x - 8, r.y);
-    g.textAlign = 'center';
-    g.font = `10px ${VIEW_FONT}`;
-    const cols = layout.columnLabels;
-    const spacing = cols.length > 1 ? Math.abs(cols[1]!.x - cols[0]!.x) : 99;
-    if (spacing >= 17) {
-      for (const c of cols) g.fillText(c.text, c.x, c.y);
-    } else {
-      // too tight for every leg: name each half of each panel
-      for (let k = 0; k + 7 < cols.length; k += 8) {
-        g.fillText('L1 … L4', (cols[k]!.x + cols[k + 3]!.x) / 2, cols[k]!.y);
-        g.fillText('R4 … R1', (cols[k + 4]!.x + cols[k + 7]!.x) / 2, cols[k]!.y);
-      }
-    }
-  }
-
-  /** Lays out the header (title, counts, per-class counts wrapping as needed); returns its height. */
-  private planHeader(g: CanvasRenderingContext2D, width: number): number {
-    const s = this.summary;
-    const items: HeaderItem[] = [];
-    const add = (text: string, x: number, y: number, font: string, color: string, align: CanvasTextAlign = 'left', strike = false): number => {
-      g.font = font;
-      items.push({ text, x, y, font, color, align, strike });
-      return g.measureText(text).width;
-    };
-    const bold = `600 13px ${VIEW_FONT}`;
-    const small = `11px ${VIEW_FONT}`;
-    const head = this.links ? `${this.title} · ${formatCount(s.total)} connections` : `${this.title} · no network`;
-    const headW = add(head, 10, 18, bold, VIEW_COLORS.text);
-    const shown = `shown ${formatCount(s.visible)}${s.filters.threshold > 0 ? ` with |w| ≥ ${s.filters.threshold.toFixed(2)}` : ''}${s.maxAbsWeight > 0 ? ` · max |w| ${s.maxAbsWeight.toFixed(2)}` : ''}`;
-    g.font = `12px ${VIEW_FONT}`;
-    let y = 18;
-    if (g.measureText(shown).width + headW + 30 <= width) add(shown, width - 10, y, `12px ${VIEW_FONT}`, VIEW_COLORS.mutedText, 'right');
-    else add(shown, 10, (y += 16), `12px ${VIEW_FONT}`, VIEW_COLORS.mutedText);
-    // per-class counts ("shown/total" when a threshold hides some); switched-off classes struck through
-    y += 17;
-    let x = 10;
-    g.font = small;
-    for (const n of LINK_CLASS_NAMES) {
-      const c = s.byClass[n];
-      const text = `${LINK_CLASS_LABELS[n]} ${c.visible !== c.total && c.visible > 0 ? `${formatCount(c.visible)}/` : ''}${formatCount(c.total)}`;
-      const w = g.measureText(text).width;
-      if (x > 10 && x + w > width - 10) {
-        x = 10;
-        y += 15;
-      }
-      const on = s.filters.classes[n];
-      add(text, x, y, small, on ? VIEW_COLORS.text : '#4d5966', 'left', !on);
-      x += w + 14;
-    }
-    this.header = items;
-    return y + 22;
+    drawPanels(this.baseLayer.getContext('2d')!, this.layout!);
+    drawLabels(this.labelLayer.getContext('2d')!, this.layout!, this.substrate, this.header);
+    drawLinks(this.linkLayer.getContext('2d')!, this.layout!, this.links, this.mask, this.summary.visible);
+    this.staticLayer = this.surface.layer(this.staticLayer);
+    const c = this.staticLayer.getContext('2d')!;
+    c.setTransform(1, 0, 0, 1, 0, 0);
+    for (const layer of [this.baseLayer, this.linkLayer, this.labelLayer]) c.drawImage(layer, 0, 0);
   }
 
   private drawFocusLinks(g: CanvasRenderingContext2D, focus: number): void {
@@ -382,7 +249,7 @@ export class SubstrateView {
       const w = links.weight[e]!;
       const f = Math.abs(w) / scale;
       g.beginPath();
-      this.tracePath(g, links.source[e]!, links.target[e]!);
+      traceLink(g, this.layout!, links.source[e]!, links.target[e]!);
       g.strokeStyle = rgba(w < 0 ? VIEW_COLORS.negative : VIEW_COLORS.positive, 0.35 + 0.6 * f);
       g.lineWidth = 0.8 + 2.2 * f;
       g.stroke();

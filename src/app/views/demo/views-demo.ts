@@ -7,8 +7,8 @@ import { SubstrateDecoder } from '../../../core/hyperneat/decode';
 import { NetworkController } from '../../../core/hyperneat/network-controller';
 import { THESIS_SUBSTRATE } from '../../../core/hyperneat/substrate';
 import { MISC_SLOTS, SLOT_COUNT, contactSlot, jointSlot } from '../../../core/layout/body-grid';
-import { attachGenomeDrop, genomeFromLocation } from '../../genome-io/browser-io';
-import { loadGenomeText } from '../../genome-io/genome-load';
+import { attachGenomeDrop, copyText, createGenomeFilePicker, downloadText, genomeFromLocation, shareLinkHere } from '../../genome-io/browser-io';
+import { genomeFileName, loadGenomeText } from '../../genome-io/genome-load';
 import type { GenomeLoadResult } from '../../genome-io/load-result';
 import { encodeShareHash, genomeFromShareHash } from '../../genome-io/share-link';
 import { RunStore, deleteRunDatabase } from '../../storage/run-store';
@@ -33,6 +33,10 @@ export interface ViewsDemo {
   summary(): ReturnType<SubstrateView['connectionSummary']>;
   message(): string;
   shareHash(): string | null;
+  /** Saves the shown genome as a file (a download). */
+  download(): string | null;
+  /** Copies the share link of the shown genome; resolves to whether it worked. */
+  copyShareLink(): Promise<boolean>;
   loadShareHash(hash: string): GenomeLoadResult | null;
   /** Frames drawn with live activations so far. */
   frames(): number;
@@ -102,6 +106,7 @@ export function mountViewsDemo(parent: HTMLElement = document.body): ViewsDemo {
   };
   raf = requestAnimationFrame(tick);
   const detachDrop = attachGenomeDrop(root, apply);
+  const picker = createGenomeFilePicker(apply);
   const fromHash = genomeFromLocation();
   if (fromHash) apply(fromHash);
 
@@ -113,6 +118,13 @@ export function mountViewsDemo(parent: HTMLElement = document.body): ViewsDemo {
     summary: () => substrateView.connectionSummary(),
     message: () => messageEl.textContent ?? '',
     shareHash: () => (current ? encodeShareHash(current.text) : null),
+    download: () => {
+      if (!current) return null;
+      const name = genomeFileName(current.file);
+      downloadText(current.text, name);
+      return name;
+    },
+    copyShareLink: () => (current ? copyText(shareLinkHere(current.text)) : Promise.resolve(false)),
     loadShareHash: (hash) => {
       const r = genomeFromShareHash(hash);
       return r ? apply(r) : null;
@@ -123,6 +135,7 @@ export function mountViewsDemo(parent: HTMLElement = document.body): ViewsDemo {
     destroy: () => {
       cancelAnimationFrame(raf);
       detachDrop();
+      picker.destroy();
       substrateView.destroy();
       cppnView.destroy();
       root.remove();
