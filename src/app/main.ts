@@ -19,6 +19,7 @@ import { createPanel } from './panel';
 import { readQuality } from './quality';
 import { createSandboxSession } from './sandbox-session';
 import { createSpiderScene } from './scene/spider-scene';
+import { RunStore } from './storage/run-store';
 import { createTestHook, installTestHook, type ExtraState } from './test-hook';
 
 async function start(): Promise<void> {
@@ -38,6 +39,10 @@ async function start(): Promise<void> {
 
   const champions = await loadBundledChampions(import.meta.env.BASE_URL);
   const drive = createDriveMode(overlay, core, champions, genome);
+  // Genomes the user put into the slots on an earlier visit (IndexedDB; none if it is unavailable).
+  void RunStore.open()
+    .then((store) => drive.restoreSlots(store))
+    .catch(() => {});
   const evolve = createEvolveMode(side, { core, genome, genomePanel, scene, onSession: () => modes.refresh('evolve'), onResumeOffer: () => modes.set('evolve') });
 
   const modes: ModeSwitch = new ModeSwitch(core, {

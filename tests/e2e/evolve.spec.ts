@@ -14,7 +14,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Download, type Page } from '@playwright/test';
 import type { EvolutionRequest } from '../../src/app/test-hook';
 import { expectNoErrors, openApp, state, watchErrors } from './helpers';
 
@@ -108,6 +108,35 @@ test('a small run advances, plots its generations, replays its champion, and giv
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-champion')]);
   const downloaded = readFileSync((await download.path())!, 'utf8');
   expect(downloaded).toBe(await page.evaluate(() => window.__spider!.championFile()));
+
+  // Pictures to keep: the plots as PNG and CSV, and an image strip of the champion's run.
+  const grab = async (selector: string, count = 1): Promise<{ name: string; bytes: Buffer }[]> => {
+    const got: { name: string; bytes: Buffer }[] = [];
+    const listener = async (d: Download): Promise<void> => {
+      got.push({ name: d.suggestedFilename(), bytes: readFileSync((await d.path())!) });
+    };
+    page.on('download', listener);
+    await page.click(selector);
+    await expect.poll(() => got.length, { timeout: 120_000 }).toBe(count);
+    page.off('download', listener);
+    return got;
+  };
+  const csv = await grab('#export-plots-csv', 2);
+  expect(csv.map((d) => d.name).sort()).toEqual([expect.stringMatching(/-fitness\.csv$/), expect.stringMatching(/-species\.csv$/)]);
+  const fitnessCsv = csv.find((d) => d.name.endsWith('-fitness.csv'))!.bytes.toString('utf8').trim().split('\n');
+  expect(fitnessCsv[0]).toBe('generation,best,mean,median');
+  expect(fitnessCsv).toHaveLength(1 + RUN.generations);
+  const PNG = Buffer.from([0x89, 0x50, 0x4e, 0x47]);
+  const [plotsPng] = await grab('#export-plots-png');
+  expect(plotsPng!.bytes.subarray(0, 4)).toEqual(PNG);
+  const [strip] = await grab('#export-strip');
+  expect(strip!.name).toMatch(/-strip\.png$/);
+  expect(strip!.bytes.subarray(0, 4)).toEqual(PNG);
+  expect(strip!.bytes.length).toBeGreaterThan(10_000);
+  // A short WebM of the replay (canvas.captureStream + MediaRecorder): an EBML header.
+  const [video] = await grab('#export-video');
+  expect(video!.name).toMatch(/\.webm$/);
+  expect(video!.bytes.subarray(0, 4)).toEqual(Buffer.from([0x1a, 0x45, 0xdf, 0xa3]));
 
   await cli;
   const cliText = readFileSync(out, 'utf8');

@@ -70,3 +70,25 @@ test('a share link opened in a new page yields the same genome', async ({ page, 
   expectNoErrors(errors);
   expectNoErrors(otherErrors);
 });
+
+test('a loaded genome can drive a slot, is kept for the next visit, and the bundled one comes back on request', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openApp(page, '/?quality=low');
+  const bundledLabel = (await state(page)).drive!.slots.stand!.label;
+  await page.setInputFiles(INPUT, [fixture('StandingChampion.genome'), fixture('StandingChampion.substrate')]);
+  await page.waitForFunction(() => window.__spider!.state().genome != null);
+  await page.click('#assign-stand');
+  const s = await state(page);
+  expect(s.drive!.slots.stand).toMatchObject({ origin: 'loaded', label: 'StandingChampion.genome' });
+  expect(s.drive!.slots.stand!.connections).toBe(s.genome!.connections);
+  await expect(page.locator('#hud-flash')).toContainText('now drives the stand slot');
+
+  await page.waitForTimeout(500); // the IndexedDB write commits
+  await page.reload();
+  await page.waitForFunction(() => window.__spider?.state().drive?.slots.stand?.origin === 'loaded', undefined, { timeout: 60_000 });
+  expect((await state(page)).drive!.slots.stand!.label).toMatch(/^saved stand genome/);
+
+  await page.click('#assign-bundled');
+  expect((await state(page)).drive!.slots.stand!.label).toBe(bundledLabel);
+  expectNoErrors(errors);
+});

@@ -45,7 +45,7 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: 
   return e;
 }
 
-export function createDriveHud(parent: HTMLElement, onAssign: (slot: SlotName) => void, onExperiment: () => void): DriveHud {
+export function createDriveHud(parent: HTMLElement, onAssign: (slot: SlotName) => void, onExperiment: () => void, onResetSlots: () => void): DriveHud {
   const root = el('section', 'hud');
   root.id = 'drive-hud';
   root.setAttribute('aria-label', 'drive mode');
@@ -76,7 +76,12 @@ export function createDriveHud(parent: HTMLElement, onAssign: (slot: SlotName) =
     b.addEventListener('click', () => onAssign(slot));
     return b;
   });
-  assign.append(assignLabel, ...buttons);
+  const bundled = el('button', '', 'bundled');
+  bundled.type = 'button';
+  bundled.id = 'assign-bundled';
+  bundled.title = 'put the bundled champions back in both slots';
+  bundled.addEventListener('click', () => onResetSlots());
+  assign.append(assignLabel, ...buttons, ' · ', bundled);
   const experiment = el('div', 'hud-experiment');
   const experimentButton = el('button', '', 'Run the switching experiment live');
   experimentButton.type = 'button';

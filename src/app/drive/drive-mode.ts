@@ -4,6 +4,7 @@
  */
 import type { AppCore } from '../app-core';
 import type { CurrentGenome } from '../genome/current-genome';
+import { parseGenomeFile } from '../../core/genome-io/genome-file';
 import { genomeFill, SLOT_NAMES, type BundledChampions, type SlotName } from './champion-slots';
 import { bindDriveKeys, type DriveAction } from './drive-keys';
 import { createDriveHud, type DriveHud } from './drive-hud';
@@ -11,6 +12,13 @@ import { DriveSession } from './drive-session';
 import { controllerPair, describeResponsiveness, ExperimentSession } from './experiment-session';
 
 export const TURN_MESSAGE = 'Turning controllers do not exist yet: only walk (↑) and stand (↓) for now.';
+
+/** Where slot assignments are kept between visits (the app's IndexedDB store). */
+export interface SlotStore {
+  saveGenome(name: string, text: string): Promise<unknown>;
+  loadGenome(name: string): Promise<{ text: string } | null>;
+  deleteGenome(name: string): Promise<void>;
+}
 
 export interface DriveMode {
   readonly session: DriveSession;
@@ -23,6 +31,10 @@ export interface DriveMode {
   assignSelected(slot: SlotName): string;
   /** The last action's message (turning, assignment), for the test hook. */
   readonly message: string | null;
+  /** Puts the genomes saved in the slots on an earlier visit back (bundled ones stay otherwise). */
+  restoreSlots(store: SlotStore): Promise<void>;
+  /** Back to the bundled champions (or stand-ins), forgetting saved assignments. */
+  resetSlots(): void;
   /** The live experiment: starts it (cycles default to the thesis's 10). */
   runExperiment(cycles?: number): void;
   /** The live experiment's state, or null when none ran. */
@@ -32,6 +44,7 @@ export interface DriveMode {
 
 export function createDriveMode(parent: HTMLElement, core: AppCore, champions: BundledChampions, genome: CurrentGenome): DriveMode {
   const session = new DriveSession(champions.fills, 'stand');
+  let store: SlotStore | null = null;
   let message: string | null = null;
   const say = (text: string): void => {
     message = text;
@@ -44,7 +57,8 @@ export function createDriveMode(parent: HTMLElement, core: AppCore, champions: B
       return message!;
     }
     session.assign(slot, genomeFill(g.file, 'loaded', g.source));
-    say(`${g.source} now drives the ${slot} slot.`);
+    say(`${g.source} now drives the ${slot} slot (kept for your next visit).`);
+    void store?.saveGenome(slot, g.text).catch(() => say(`Could not keep the ${slot} slot for the next visit.`));
     return message!;
   };
   let experiment: ExperimentSession | null = null;
@@ -56,10 +70,18 @@ export function createDriveMode(parent: HTMLElement, core: AppCore, champions: B
     core.play();
     say('Experiment: walk and stand alternate every 5 s; press any drive key to go back to driving.');
   };
+  const resetSlots = (): void => {
+    for (const slot of SLOT_NAMES) {
+      session.assign(slot, champions.fills[slot]);
+      void store?.deleteGenome(slot).catch(() => {});
+    }
+    say('Both slots hold the bundled champions (or their stand-ins) again.');
+  };
   const hud = createDriveHud(
     parent,
     (slot) => assignSelected(slot),
     () => runExperiment(),
+    () => resetSlots(),
   );
   hud.setNotes(champions.notes);
   genome.onChange((g) => hud.setAssignable(g ? g.source : null));
@@ -105,6 +127,20 @@ export function createDriveMode(parent: HTMLElement, core: AppCore, champions: B
         } else hud.setExperiment([`experiment running: ${(showing.progress * 100).toFixed(0)} %`]);
       }
     },
+    async restoreSlots(s) {
+      store = s;
+      for (const slot of SLOT_NAMES) {
+        try {
+          const saved = await s.loadGenome(slot);
+          if (!saved) continue;
+          const file = parseGenomeFile(saved.text, `saved ${slot} slot`);
+          session.assign(slot, genomeFill(file, 'loaded', `saved ${slot} genome (${file.provenance.source})`));
+        } catch (e) {
+          say(`The saved ${slot} slot could not be used (${(e as Error).message.split('\n')[0]}); the bundled one stays.`);
+        }
+      }
+    },
+    resetSlots,
     runExperiment,
     experiment() {
       if (!experiment) return null;
