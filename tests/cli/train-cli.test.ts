@@ -5,6 +5,10 @@ import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { Activation } from '../../src/core/cppn/activation';
+import { formatGenomeFile, makeGenomeFile } from '../../src/core/genome-io/genome-file';
+import { THESIS_WALKER_CONTROLLER_SETTINGS } from '../../src/core/hyperneat/network-controller';
+import { THESIS_SUBSTRATE } from '../../src/core/hyperneat/substrate';
 
 const ROOT = new URL('../..', import.meta.url).pathname;
 const TSX = join(ROOT, 'node_modules/.bin/tsx');
@@ -14,6 +18,21 @@ let dir = '';
 function cli(...args: string[]): { status: number | null; stdout: string; stderr: string } {
   const r = spawnSync(TSX, [MAIN, ...args], { cwd: dir, encoding: 'utf8', timeout: 120_000 });
   return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+/** A genome file whose CPPN expresses every substrate link with weight 0.05. */
+function leadInGenomeFileText(): string {
+  const neuron = (id: number, type: 1 | 2 | 4) => ({ id, type, splitY: type === 4 ? 1 : 0, activation: Activation.Linear, a: 1, b: 0, timeConstant: 0, bias: 0 });
+  const genome = {
+    id: 1,
+    neurons: [1, 2, 3, 4, 5, 6].map((i) => neuron(i, 1)).concat([neuron(7, 2), neuron(8, 4), neuron(9, 4)]),
+    links: [
+      { innovation: 1, from: 7, to: 8, weight: 1, recurrent: false },
+      { innovation: 2, from: 7, to: 9, weight: 0.05, recurrent: false },
+    ],
+  };
+  const provenance = { generation: 0, fitness: null, source: 'test' };
+  return formatGenomeFile(makeGenomeFile({ genome, substrate: THESIS_SUBSTRATE, controller: THESIS_WALKER_CONTROLLER_SETTINGS, provenance }));
 }
 
 beforeAll(() => {
@@ -69,6 +88,22 @@ describe('train and replay, end to end', () => {
       expect(replay).toHaveProperty(key);
     }
     expect(replay.seconds).toBeCloseTo(0.5, 6);
+  });
+
+  it('trains with a lead-in read from a genome file path in --settings, and names a bad one', () => {
+    writeFileSync(join(dir, 'lead-walker.json'), leadInGenomeFileText());
+    writeFileSync(join(dir, 'lead.settings.json'), JSON.stringify({ evaluation: { trials: 2, aggregate: 'min', leadIn: { controller: { genomeFile: 'lead-walker.json' }, minSeconds: 0.1, maxSeconds: 0.3 } } }));
+    const r = cli('train', '--task', 'stand', '--population', '4', '--generations', '1', '--seconds', '0.2', '--workers', '0', '--settings', 'lead.settings.json', '--out', 's.json');
+    expect(r.stderr).toMatch(/done: 1 generations/);
+    expect(r.status).toBe(0);
+    const checkpoint = JSON.parse(readFileSync(join(dir, 's.checkpoint.json'), 'utf8'));
+    expect(checkpoint.settings.evaluation.leadIn.controller.genomeFile.format).toBe('spider-evolution/genome');
+    writeFileSync(join(dir, 'broken-lead.json'), '{"format": "spider-evolution/genome", "version": 1}');
+    writeFileSync(join(dir, 'bad-lead.settings.json'), JSON.stringify({ evaluation: { leadIn: { controller: { genomeFile: 'broken-lead.json' }, minSeconds: 0.1, maxSeconds: 0.3 } } }));
+    const bad = cli('train', '--task', 'stand', '--population', '4', '--generations', '1', '--workers', '0', '--settings', 'bad-lead.settings.json', '--out', 'b.json');
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toMatch(/evaluation\.leadIn\.controller\.genomeFile: .*broken-lead\.json[\s\S]*genome: Invalid input/);
+    expect(existsSync(join(dir, 'b.json'))).toBe(false);
   });
 
   it('replay names a broken genome file and exits non-zero', () => {

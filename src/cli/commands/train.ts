@@ -5,6 +5,8 @@
  * one JSON line per generation). Ctrl-C stops cleanly: the last finished generation is saved.
  */
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
+import { parseGenomeFile } from '../../core/genome-io/genome-file';
 import type { BatchEvaluator } from '../../evolution/batch-evaluator';
 import { restoreCheckpoint } from '../../evolution/checkpoint';
 import * as genomeHandler from '../../evolution/evaluate-genome';
@@ -21,7 +23,8 @@ const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--popul
          [--seed S] [--workers W] [--seconds T] [--trials K] [--settings FILE] [--resume CHECKPOINT]
   --generations G  total generations to evaluate (a resumed run goes on up to G)
   --workers W      worker threads (default: one per core); 0 evaluates in this thread
-  --settings FILE  JSON overrides: { task, neat, controller, evaluation, spider }
+  --settings FILE  JSON overrides: { task, neat, controller, evaluation, spider }; a lead-in's
+                   "genomeFile" may be a path (relative to FILE), read in as the run's data
   --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)`;
 
 const OPTIONS = {
@@ -54,7 +57,26 @@ function readOverrides(path: string | undefined): RunSettingsOverrides {
     throw new UsageError(`--settings ${path}: ${(e as Error).message}`);
   }
   if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new UsageError(`--settings ${path}: expected a JSON object`);
+  inlineLeadInGenomeFile(json as Record<string, unknown>, path);
   return json as RunSettingsOverrides;
+}
+
+/**
+ * evaluation.leadIn.controller.genomeFile given as a path is replaced by the file's content, so
+ * that workers and checkpoints carry the lead-in as data (a resumed run needs no other file).
+ */
+function inlineLeadInGenomeFile(o: Record<string, unknown>, settingsPath: string): void {
+  const evaluation = o.evaluation as { leadIn?: { controller?: { genomeFile?: unknown } } } | undefined;
+  const controller = evaluation?.leadIn?.controller;
+  if (typeof controller !== 'object' || controller === null || typeof controller.genomeFile !== 'string') return;
+  const file = resolve(dirname(settingsPath), controller.genomeFile);
+  const field = `--settings ${settingsPath}: evaluation.leadIn.controller.genomeFile`;
+  if (!existsSync(file)) throw new UsageError(`${field}: no such file '${file}'`);
+  try {
+    controller.genomeFile = JSON.parse(JSON.stringify(parseGenomeFile(readFileSync(file, 'utf8'), file)));
+  } catch (e) {
+    throw new UsageError(`${field}: ${(e as Error).message}`);
+  }
 }
 
 /** Everything is checked here, before any work starts. */
