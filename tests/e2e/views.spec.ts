@@ -143,6 +143,12 @@ test('substrate and CPPN views draw the walking champion with its connection cou
   expect(await page.evaluate(() => window.__viewsDemo!.substrate.selectedNode)).toBe(hiddenNode);
   await nextFrames(page, 2);
   await shot(page, 'views-walker-filtered-pinned.png');
+  // hover a CPPN link: its weight shows
+  const cppnBox = (await page.locator(CPPN).boundingBox())!;
+  const mid = (await page.evaluate(() => window.__viewsDemo!.cppn.linkMidpoint(3)))!;
+  await page.mouse.move(cppnBox.x + mid.x, cppnBox.y + mid.y);
+  await expect.poll(() => page.evaluate(() => window.__viewsDemo!.cppn.hovered?.kind)).toBe('link');
+  await shot(page, 'views-cppn-link-hover.png');
   // a narrow panel, as the app's side panel gives it
   await page.setViewportSize({ width: 560, height: 560 });
   await page.waitForFunction((w) => document.querySelector<HTMLCanvasElement>(w)!.clientWidth < 560, SUBSTRATE);

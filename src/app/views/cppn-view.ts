@@ -71,6 +71,18 @@ export class CppnView {
     return { neurons: g?.nodes.length ?? 0, links: g?.links.length ?? 0, recurrent: g?.links.filter((l) => l.recurrent).length ?? 0, columns: g?.columns ?? 0 };
   }
 
+  /** What the pointer is over (a neuron or link index), or null. */
+  get hovered(): { kind: 'neuron' | 'link'; index: number } | null {
+    return this.hover ? { ...this.hover } : null;
+  }
+
+  /** The middle of a link's drawn curve in CSS pixels (null before the first draw). */
+  linkMidpoint(index: number): { x: number; y: number } | null {
+    const o = (index * (SAMPLES + 1) + SAMPLES / 2) * 2;
+    if (!this.graph || this.placedFor === '' || o + 1 >= this.samples.length) return null;
+    return { x: this.samples[o]!, y: this.samples[o + 1]! };
+  }
+
   render(): void {
     if (this.destroyed) return;
     if (this.surface.measure() === 'hidden') return;
