@@ -10,7 +10,8 @@ export interface Controller {
   /** Forget all internal state (called at the start of every scored phase). */
   reset(): void;
   /**
-   * One control step. `time` is simulated seconds since the scored phase began.
+   * One control step. `time` is simulated seconds since the scored phase began (since the lead-in
+   * began when an episode has one: like a drive-mode switch, a hand-over keeps the clock).
    * Must not allocate: write into `outputs` only.
    */
   act(inputs: Float64Array, time: number, outputs: Float64Array): void;

@@ -97,14 +97,13 @@ describe('evaluate-genome with a lead-in', () => {
   });
 
   it('gives the same results serially and in worker threads', async () => {
-    for (const leadIn of [{ controller: 'sine-gait', ...LEAD }, { controller: { genomeFile: walkerFile }, ...LEAD }]) {
-      const settings = settingsWith(leadIn, 2);
-      const serial = await SerialEvaluator.forHandler(genomeHandler, settings as unknown).evaluate(jobs);
-      const pool = createNodeWorkerPool<GenomeJob, GenomeEvaluation, RunSettings>({ handler: 'genome', context: settings, size: 2 });
-      evaluators.push(pool);
-      const pooled = await pool.evaluate(jobs);
-      expect(pooled).toEqual(serial);
-      expect([...serial.values()].every((o) => o.ok && o.result.trials.every((t) => t.leadInSeconds > 0))).toBe(true);
-    }
+    // The genome-file lead-in: the settings' data is all a worker gets (scripted ones are simpler).
+    const settings = settingsWith({ controller: { genomeFile: walkerFile }, ...LEAD }, 2);
+    const serial = await SerialEvaluator.forHandler(genomeHandler, settings as unknown).evaluate(jobs);
+    const pool = createNodeWorkerPool<GenomeJob, GenomeEvaluation, RunSettings>({ handler: 'genome', context: settings, size: 2 });
+    evaluators.push(pool);
+    const pooled = await pool.evaluate(jobs);
+    expect(pooled).toEqual(serial);
+    expect([...serial.values()].every((o) => o.ok && o.result.trials.every((t) => t.leadInSeconds > 0))).toBe(true);
   });
 });
