@@ -23,6 +23,7 @@
  */
 import { LEG_COUNT, MISC_SLOTS, SEGMENT_COUNT, SLOT_COUNT, contactSlot, jointSlot } from '../core/layout/body-grid';
 import { ACTUATED_JOINT_COUNT, type QuatOut, type SpiderSim } from './spider-api';
+import { detAsin, detAtan2, detCos, detSin } from '../core/math/det-math';
 
 export type AttitudeMode = 'normalised' | 'thesis-raw';
 /** 'sin-cos': sin 2t and cos 2t (the walkers); 'constant': slots 3..7 all 1 (the thesis's standers). */
@@ -97,9 +98,9 @@ export function sternumAttitude(q: QuatOut, frame: SternumFrame, out: Attitude):
   const f = rotateByQuaternion(q, frame.forward[0], frame.forward[1], frame.forward[2], _f);
   const u = rotateByQuaternion(q, frame.up[0], frame.up[1], frame.up[2], _u);
   const l = rotateByQuaternion(q, frame.left[0], frame.left[1], frame.left[2], _l);
-  out.yaw = Math.atan2(f[0], f[2]);
-  out.pitch = Math.asin(Math.max(-1, Math.min(1, f[1])));
-  out.roll = Math.atan2(l[1], u[1]);
+  out.yaw = detAtan2(f[0], f[2]);
+  out.pitch = detAsin(Math.max(-1, Math.min(1, f[1])));
+  out.roll = detAtan2(l[1], u[1]);
   return out;
 }
 
@@ -120,15 +121,15 @@ export function thesisEulerAngles(q: QuatOut, out: V3): V3 {
   if (test > 0.499 * unit) {
     out[0] = Math.PI / 2;
     out[1] = 0;
-    out[2] = 2 * Math.atan2(x, w);
+    out[2] = 2 * detAtan2(x, w);
   } else if (test < -0.499 * unit) {
     out[0] = -Math.PI / 2;
     out[1] = 0;
-    out[2] = -2 * Math.atan2(x, w);
+    out[2] = -2 * detAtan2(x, w);
   } else {
-    out[0] = Math.asin((2 * test) / unit);
-    out[1] = Math.atan2(2 * x * w - 2 * y * z, -sqx + sqy - sqz + sqw);
-    out[2] = Math.atan2(2 * y * w - 2 * x * z, sqx - sqy - sqz + sqw);
+    out[0] = detAsin((2 * test) / unit);
+    out[1] = detAtan2(2 * x * w - 2 * y * z, -sqx + sqy - sqz + sqw);
+    out[2] = detAtan2(2 * y * w - 2 * x * z, sqx - sqy - sqz + sqw);
   }
   return out;
 }
@@ -178,8 +179,8 @@ export function writeSensorVector(
   }
   if (settings.clock === 'sin-cos') {
     const w = settings.clockRate ?? DEFAULT_CLOCK_RATE;
-    out[MISC_SLOTS.sin2t] = Math.sin(w * time);
-    out[MISC_SLOTS.cos2t] = Math.cos(w * time);
+    out[MISC_SLOTS.sin2t] = detSin(w * time);
+    out[MISC_SLOTS.cos2t] = detCos(w * time);
   } else {
     out.fill(1, MISC_SLOTS.sin2t, LEG_COUNT);
   }

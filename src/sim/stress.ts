@@ -8,6 +8,7 @@ import { LEG_COUNT, SEGMENT_COUNT } from '../core/layout/body-grid';
 import { ACTUATED_JOINT_COUNT } from './spider-api';
 import { createSpider, type CreateSpiderArgs, type SpiderPhysics } from './physics/spider';
 import { hingeTiltDeg, limitViolationDeg, pivotGap } from './physics/diagnostics';
+import { detSin } from '../core/math/det-math';
 
 export const STRESS = {
   frequencyHz: 1,
@@ -32,7 +33,7 @@ export function stressTargets(lower: Float64Array, upper: Float64Array, t: numbe
       const lo = lower[j]!;
       const hi = upper[j]!;
       const amp = (0.5 + STRESS.overshoot) * (hi - lo);
-      out[j] = 0.5 * (lo + hi) + amp * Math.sin(w * t + leg * STRESS.legPhase + seg * STRESS.segmentPhase);
+      out[j] = 0.5 * (lo + hi) + amp * detSin(w * t + leg * STRESS.legPhase + seg * STRESS.segmentPhase);
     }
   }
 }

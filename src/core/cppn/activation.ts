@@ -1,7 +1,10 @@
 /**
  * MultiNEAT's activation functions, ids 0..13 in MultiNEAT's enum order (the genome files store
- * these ids). x is the summed input, a the slope, b the shift.
+ * these ids). x is the summed input, a the slope, b the shift. Transcendentals come from det-math so an
+ * activation gives the same bits in every JS engine.
  */
+import { detExp, detLog, detSin, detTanh } from '../math/det-math';
+
 export const ACTIVATION_NAMES = [
   'signed_sigmoid',
   'unsigned_sigmoid',
@@ -53,33 +56,33 @@ export function isActivationId(id: unknown): id is ActivationId {
 export function activate(id: ActivationId, x: number, a: number, b: number): number {
   switch (id) {
     case 0:
-      return (1 / (1 + Math.exp(-a * x - b)) - 0.5) * 2;
+      return (1 / (1 + detExp(-a * x - b)) - 0.5) * 2;
     case 1:
-      return 1 / (1 + Math.exp(-a * x - b));
+      return 1 / (1 + detExp(-a * x - b));
     case 2:
-      return Math.tanh(x * a);
+      return detTanh(x * a);
     case 3:
-      return Math.tanh(x * x * x * a);
+      return detTanh(x * x * x * a);
     case 4:
       return x > b ? 1 : -1;
     case 5:
       return x > 0.5 + b ? 1 : 0;
     case 6:
-      return Math.exp(-a * x * x + b) * 2 - 1;
+      return detExp(-a * x * x + b) * 2 - 1;
     case 7:
-      return Math.exp(-a * x * x + b);
+      return detExp(-a * x * x + b);
     case 8:
       return Math.abs(x + b);
     case 9:
-      return Math.sin(x * a + b);
+      return detSin(x * a + b);
     case 10:
-      return (Math.sin(x * a + b) + 1) / 2;
+      return (detSin(x * a + b) + 1) / 2;
     case 11:
       return x + b;
     case 12:
       return x > 0 ? x : 0;
     case 13:
-      return Math.log(1 + Math.exp(x));
+      return detLog(1 + detExp(x));
     default:
       throw new Error(`unknown activation id ${id}`);
   }

@@ -1,8 +1,10 @@
 /**
  * Seeded pseudo-random generator: xoshiro128** (32-bit state words, Math.imul only, so it is
  * fast and bit-identical in every JS engine). Every random choice in the project draws from an
- * Rng that is passed in; there is no global or unseeded fallback.
+ * Rng that is passed in; there is no global or unseeded fallback. gaussian() uses det-math's log/cos
+ * (not Math.*, whose last bit differs between engines).
  */
+import { detCos, detLog } from '../math/det-math';
 
 export type RngState = readonly [number, number, number, number];
 
@@ -126,7 +128,7 @@ export class Rng {
     let u = this.next();
     if (u < 1e-300) u = 1e-300;
     const v = this.next();
-    return Math.sqrt(-2 * Math.log(u)) * Math.cos(2 * Math.PI * v);
+    return Math.sqrt(-2 * detLog(u)) * detCos(2 * Math.PI * v);
   }
 
   /** A uniformly chosen element of a non-empty array. */

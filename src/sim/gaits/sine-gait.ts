@@ -12,6 +12,7 @@
 import type { Controller } from '../../core/controller';
 import { LEG_COUNT, SEGMENT_COUNT, SLOT_COUNT, jointSlot } from '../../core/layout/body-grid';
 import { targetsToOutputs, type JointRanges } from '../actuators';
+import { detSin } from '../../core/math/det-math';
 
 type PerSegment = readonly [number, number, number, number, number];
 type PerLeg = readonly [number, number, number, number, number, number, number, number];
@@ -82,7 +83,7 @@ export class SineGaitController implements Controller {
     for (let leg = 0; leg < LEG_COUNT; leg++) {
       for (let seg = 0; seg < SEGMENT_COUNT; seg++) {
         const slot = jointSlot(leg, seg);
-        const v = this.restOutputs[slot]! + p.offset[seg]! + p.amplitude[seg]! * Math.sin(w + p.legPhase[leg]! + p.segmentPhase[seg]!);
+        const v = this.restOutputs[slot]! + p.offset[seg]! + p.amplitude[seg]! * detSin(w + p.legPhase[leg]! + p.segmentPhase[seg]!);
         outputs[slot] = v > 1 ? 1 : v < -1 ? -1 : v;
       }
     }
