@@ -52,8 +52,8 @@ function watchErrors(page: Page): string[] {
  * runs the physics and workers, which only slow these checks down (the shell's own spec covers
  * the views it mounts).
  */
-async function openViews(page: Page, hash = ''): Promise<void> {
-  await page.setViewportSize({ width: 1280, height: 860 });
+async function openViews(page: Page, hash = '', size = { width: 1280, height: 860 }): Promise<void> {
+  await page.setViewportSize(size);
   const code = await demoBundle();
   await page.route('**/views-test.html', (route) =>
     route.fulfill({ contentType: 'text/html', body: '<!doctype html><html lang="en"><head><meta charset="utf-8"><title>views</title></head><body></body></html>' }),
@@ -246,7 +246,7 @@ test('genomes come in by file input and drag and drop, and go out as a download 
 test('the canvases follow their container and the pixel ratio, and skip drawing while hidden', async ({ browser }) => {
   const context = await browser.newContext({ deviceScaleFactor: 2 });
   const page = await context.newPage();
-  await openViews(page);
+  await openViews(page, '', { width: 800, height: 600 }); // small: software rendering at 2× is slow
   await page.evaluate(
     ([genome, substrate]) => window.__viewsDemo!.load(genome!, 'WalkingChampion.genome', substrate),
     [fixture('WalkingChampion.genome'), fixture('WalkingChampion.substrate')],
@@ -262,8 +262,8 @@ test('the canvases follow their container and the pixel ratio, and skip drawing 
     expect(b.w).toBe(Math.round(b.cssW * 2));
     expect(b.h).toBe(Math.round(b.cssH * 2));
   }
-  await page.setViewportSize({ width: 900, height: 700 });
-  await page.waitForFunction((q) => document.querySelector<HTMLCanvasElement>(q)!.width === document.querySelector<HTMLCanvasElement>(q)!.clientWidth * 2 && document.querySelector<HTMLCanvasElement>(q)!.clientWidth < 900, SUBSTRATE);
+  await page.setViewportSize({ width: 640, height: 520 });
+  await page.waitForFunction((q) => document.querySelector<HTMLCanvasElement>(q)!.width === document.querySelector<HTMLCanvasElement>(q)!.clientWidth * 2 && document.querySelector<HTMLCanvasElement>(q)!.clientWidth < 640, SUBSTRATE);
   expect(await canvasSpread(page, SUBSTRATE)).toBeGreaterThan(8);
   // hidden: no drawing, and the backing store is left alone; shown again: drawn at its size
   const before = await backing(SUBSTRATE);
