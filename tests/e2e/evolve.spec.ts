@@ -99,6 +99,7 @@ test('a small run advances, plots its generations, replays its champion, and giv
   await expect(page.locator('#replay-label')).toContainText('fitness');
   // The substrate view shows the champion with its connection count.
   await expect(page.locator('#substrate-view canvas')).toHaveAttribute('data-connections', /^\d+$/);
+  await page.screenshot({ path: testInfo.outputPath('evolve.png') });
 
   await page.waitForFunction(() => window.__spider!.state().evolution!.status === 'done', undefined, { timeout: 150_000, polling: 250 });
   const done = await state(page);
