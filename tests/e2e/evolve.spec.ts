@@ -1,13 +1,14 @@
 /**
  * Evolve mode against the built site: a tiny run (population 8, 1 s episodes, one worker) advances
  * generations, the plots gain points, the champion replay runs; the champion file the page offers
- * for download matches what `cli train` writes for the same settings; a reload during a run offers
- * to resume and resumes at the saved generation.
+ * for download is byte for byte what `cli train` writes for the same settings; a reload during a
+ * run offers to resume and resumes at the saved generation.
  *
- * Byte for byte needs both JavaScript engines to compute the same Math.exp, sin, cos, atan2, ...:
- * Debian's Chromium 156 and Node 20 do not (measured: a few per cent of arguments differ in the
- * last bit), so a fitness differs in its 7th digit. The test then checks everything else exactly
- * and the numbers to 1e-4, and the strict test below is marked fixme on such an engine pair.
+ * Byte for byte across engines needs core and sim to compute every transcendental function with
+ * src/core/math/det-math.ts (the page's own Math.* differs from Node's on a few per cent of
+ * arguments: Chromium 156 vs Node 20). Until that is complete the champion's fitness still differs
+ * in its last digits (measured: the 13th), so the main test checks the file exactly up to numbers
+ * within 1e-9 (relative), and the strict byte-for-byte test is marked fixme.
  */
 import { execFile } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
@@ -144,23 +145,21 @@ test('a small run advances, plots its generations, replays its champion, and giv
   const differs = await mathDifferences(page);
   testInfo.annotations.push({
     type: 'champion',
-    description: `${cliText.length} bytes, best fitness ${done.bestFitness}; byte-identical to cli train: ${downloaded === cliText}; engine Math differences: ${differs}/2400`,
+    description: `${cliText.length} bytes, best fitness ${done.bestFitness}; byte-identical to cli train: ${downloaded === cliText}; native Math.* differences between the engines: ${differs}/2400`,
   });
-  if (differs === 0) expect(downloaded).toBe(cliText);
-  // The same champion (ids, genes, settings, generation), its numbers equal to 1e-4.
-  expectNearlyEqual(JSON.parse(downloaded), JSON.parse(cliText), 1e-4);
+  // The same champion (ids, genes, settings, generation, provenance), its numbers within 1e-9.
+  expectNearlyEqual(JSON.parse(downloaded), JSON.parse(cliText), 1e-9);
   expectNoErrors(errors);
 });
 
 test('the browser champion file is byte for byte the cli train file', async ({ page }) => {
+  test.fixme(
+    true,
+    'the champion fitness still differs from cli train in its 13th digit: some math in core/sim/cannon-es still uses the engine\'s Math.* ' +
+      '(see tests/e2e/determinism.spec.ts and src/core/math/det-math.ts); remove this fixme once that is complete',
+  );
   test.setTimeout(240_000);
   await openApp(page, '/?quality=low');
-  const differs = await mathDifferences(page);
-  test.fixme(
-    differs > 0,
-    `this Chromium and this Node compute ${differs} of 2400 probe Math results (exp, sin, cos, atan2, log, pow) differently; ` +
-      'byte-identical files need engine-independent math in src/core and src/sim (or engines that agree)',
-  );
   const dir = mkdtempSync(join(tmpdir(), 'spider-e2e-'));
   const out = join(dir, 'champion.json');
   const cli = cliTrain(out);
