@@ -64,11 +64,11 @@ function pow2(k: number): number {
   return POW2[k + 1022]!;
 }
 
-// Reduction state written by reducePio2 (module-level scratch: no allocation).
-let _rHi = 0;
-let _rLo = 0;
+// Module-level scratch for second results (a typed array: cheaper in V8 than module-level lets).
+// [0, 1]: reduced argument hi, lo (reducePio2, reduceLn2); [2]: two-sum error.
+const _s = new Float64Array(3);
 
-/** x = k·π/2 + (_rHi + _rLo), |_rHi| ≲ π/4; returns k mod 4. */
+/** x = k·π/2 + (_s[0] + _s[1]), |_s[0]| ≲ π/4; returns k mod 4. */
 function reducePio2(x: number): number {
   const k = Math.floor(x * INV_PIO2 + 0.5);
   if (Math.abs(x) >= MEDIUM) return reduceLarge(x, k);
@@ -78,8 +78,8 @@ function reducePio2(x: number): number {
   const e = a - r - b; // exact error of r when |a| ≥ |b| (Fast2Sum); otherwise a tiny, equally fixed error
   const c = k * PIO2_3;
   const y = r - c;
-  _rHi = y;
-  _rLo = r - y - c + e;
+  _s[0] = y;
+  _s[1] = r - y - c + e;
   return k - 4 * Math.floor(k * 0.25);
 }
 
@@ -88,18 +88,17 @@ function reduceLarge(x: number, k: number): number {
   let hi = x - k * Q1; // exact (k·Q1 exact, close to x)
   let lo = 0;
   hi = twoSumHi(hi, -k * Q2);
-  lo += _tsErr;
+  lo += _s[2]!;
   hi = twoSumHi(hi, -k * Q3);
-  lo += _tsErr;
+  lo += _s[2]!;
   hi = twoSumHi(hi, -k * Q4);
-  lo += _tsErr - k * Q5;
+  lo += _s[2]! - k * Q5;
   const y = hi + lo;
-  _rHi = y;
-  _rLo = hi - y + lo;
+  _s[0] = y;
+  _s[1] = hi - y + lo;
   return k - 4 * Math.floor(k * 0.25);
 }
 
-let _tsErr = 0;
 const SPLIT = 134217729; // 2^27 + 1 (Veltkamp)
 /** a·b − p exactly, for p = a·b rounded (Dekker, no FMA needed; |a|,|b| far from overflow). */
 function exactProductErr(a: number, b: number, p: number): number {
@@ -111,11 +110,11 @@ function exactProductErr(a: number, b: number, p: number): number {
   const bl = b - bh;
   return ah * bh - p + ah * bl + al * bh + al * bl;
 }
-/** a + b rounded; the exact rounding error goes to _tsErr (Knuth's two-sum). */
+/** a + b rounded; the exact rounding error goes to _s[2] (Knuth's two-sum). */
 function twoSumHi(a: number, b: number): number {
   const s = a + b;
   const bb = s - a;
-  _tsErr = a - (s - bb) + (b - bb);
+  _s[2] = a - (s - bb) + (b - bb);
   return s;
 }
 
@@ -141,10 +140,10 @@ export function detSin(x: number): number {
   if (ax <= 0.7853981633974483) return kernelSin(x, 0);
   if (!(ax < Infinity)) return NaN;
   const n = reducePio2(x);
-  if (n === 0) return kernelSin(_rHi, _rLo);
-  if (n === 1) return kernelCos(_rHi, _rLo);
-  if (n === 2) return -kernelSin(_rHi, _rLo);
-  return -kernelCos(_rHi, _rLo);
+  if (n === 0) return kernelSin(_s[0]!, _s[1]!);
+  if (n === 1) return kernelCos(_s[0]!, _s[1]!);
+  if (n === 2) return -kernelSin(_s[0]!, _s[1]!);
+  return -kernelCos(_s[0]!, _s[1]!);
 }
 
 export function detCos(x: number): number {
@@ -153,10 +152,10 @@ export function detCos(x: number): number {
   if (ax <= 0.7853981633974483) return kernelCos(x, 0);
   if (!(ax < Infinity)) return NaN;
   const n = reducePio2(x);
-  if (n === 0) return kernelCos(_rHi, _rLo);
-  if (n === 1) return -kernelSin(_rHi, _rLo);
-  if (n === 2) return -kernelCos(_rHi, _rLo);
-  return kernelSin(_rHi, _rLo);
+  if (n === 0) return kernelCos(_s[0]!, _s[1]!);
+  if (n === 1) return -kernelSin(_s[0]!, _s[1]!);
+  if (n === 2) return -kernelCos(_s[0]!, _s[1]!);
+  return kernelSin(_s[0]!, _s[1]!);
 }
 
 /** e^r − 1 for |r| ≲ ln2/2, with c a tiny correction to r. */
@@ -166,16 +165,14 @@ function kernelExpm1(r: number, c: number): number {
   return r + (r * r * p + c);
 }
 
-// Reduction for exp/expm1: x = k·ln2 + (_eR + _eC).
-let _eR = 0;
-let _eC = 0;
+// Reduction for exp/expm1: x = k·ln2 + (_s[0] + _s[1]).
 function reduceLn2(x: number): number {
   const k = Math.floor(x * INV_LN2 + 0.5);
   const hi = x - k * LN2_HI; // exact
   const lo = k * LN2_LO;
   const r = hi - lo;
-  _eR = r;
-  _eC = hi - r - lo;
+  _s[0] = r;
+  _s[1] = hi - r - lo;
   return k;
 }
 
@@ -194,7 +191,7 @@ export function detExp(x: number): number {
   if (ax < 5.551115123125783e-17) return 1 + x; // |x| < 2^-54
   if (ax <= 0.34657359027997264) return 1 + kernelExpm1(x, 0);
   const k = reduceLn2(x);
-  return scale2(1 + kernelExpm1(_eR, _eC), k);
+  return scale2(1 + kernelExpm1(_s[0]!, _s[1]!), k);
 }
 
 export function detExpm1(x: number): number {
@@ -205,7 +202,7 @@ export function detExpm1(x: number): number {
   if (x > 709.782712893384) return Infinity;
   if (x < -38) return -1; // e^x < 2^-54
   const k = reduceLn2(x);
-  const m = kernelExpm1(_eR, _eC);
+  const m = kernelExpm1(_s[0]!, _s[1]!);
   if (k > 56) return scale2(1 + m, k) - 1;
   // 2^k(1+m) − 1 = 2^k·m + (2^k − 1): both terms exact for −56 ≤ k ≤ 56, one rounding in the sum
   const t = pow2(k);
@@ -223,7 +220,7 @@ export function detTanh(x: number): number {
   else {
     // t/(t+2) with the rounding of t+2 and of the quotient corrected (Dekker's exact product)
     const d = twoSumHi(t, 2);
-    const ed = _tsErr;
+    const ed = _s[2]!;
     const q = t / d;
     const p = q * d;
     const pe = exactProductErr(q, d, p);
