@@ -3,6 +3,7 @@
  * body (file order, so runs built the same way are bit-identical), one SpiderHinge per joint.
  */
 import { Body, Box, Cylinder, Plane, Quaternion, Sphere, Vec3, World, type Shape } from 'cannon-es';
+import { detCos, detSin } from '../../core/math/det-math';
 import type { BodyDef, Morphology } from '../morphology/morphology';
 import { SpiderHinge } from './hinge';
 
@@ -35,8 +36,40 @@ function shapeOf(def: BodyDef): { shape: Shape; orientation?: Quaternion } {
   if (s.type === 'sphere') return { shape: new Sphere(s.radius) };
   // cannon-es has no cone: a cylinder with a tiny top (0 would make a degenerate face), turned so
   // that its +y (apex) is the body's +z.
-  const cyl = new Cylinder(0.01, s.radius, s.height, 16);
+  const cyl = detCylinder(0.01, s.radius, s.height, 16);
   return { shape: cyl, orientation: new Quaternion(Math.SQRT1_2, 0, 0, Math.SQRT1_2) };
+}
+
+/**
+ * A cannon-es Cylinder whose vertices and axes are placed with det-math's sin/cos instead of the
+ * constructor's Math.sin/cos (whose last bits differ between JS engines), by the constructor's own
+ * formulas and order; the face normals, edges and bounding radius are then derived again.
+ */
+function detCylinder(radiusTop: number, radiusBottom: number, height: number, n: number): Cylinder {
+  const cyl = new Cylinder(radiusTop, radiusBottom, height, n);
+  const v = cyl.vertices;
+  const place = (i: number, r: number, y: number, theta: number): void => {
+    v[i]!.set(-r * detSin(theta), y, r * detCos(theta));
+  };
+  place(0, radiusBottom, -height * 0.5, 0);
+  place(1, radiusTop, height * 0.5, 0);
+  const axes = cyl.uniqueAxes!;
+  let a = 0;
+  for (let i = 0; i < n; i++) {
+    const theta = ((2 * Math.PI) / n) * (i + 1);
+    const thetaN = ((2 * Math.PI) / n) * (i + 0.5);
+    if (i < n - 1) {
+      place(2 * i + 2, radiusBottom, -height * 0.5, theta);
+      place(2 * i + 3, radiusTop, height * 0.5, theta);
+    }
+    if (n % 2 === 1 || i < n / 2) axes[a++]!.set(-detSin(thetaN), 0, detCos(thetaN));
+  }
+  cyl.computeNormals();
+  cyl.computeEdges();
+  cyl.updateBoundingSphereRadius();
+  cyl.worldVerticesNeedsUpdate = true;
+  cyl.worldFaceNormalsNeedsUpdate = true;
+  return cyl;
 }
 
 function v3(a: readonly number[]): Vec3 {
@@ -53,7 +86,8 @@ export function buildWorld(m: Morphology, s: BuildSettings): BuiltWorld {
 
   const ground = new Body({ mass: 0, type: Body.STATIC });
   ground.addShape(new Plane());
-  ground.quaternion.setFromEuler(-Math.PI / 2, 0, 0); // plane normal +z → +y
+  // plane normal +z → +y: setFromEuler(−π/2, 0, 0)'s result, with det-math's sin/cos (not Math's)
+  ground.quaternion.set(detSin(-Math.PI / 4), 0, 0, detCos(-Math.PI / 4));
   ground.position.set(0, m.world.groundHeight, 0);
   ground.collisionFilterGroup = 1;
   ground.collisionFilterMask = 0xffff;

@@ -13,6 +13,7 @@
  * mid-range costs no limit row.
  */
 import { Body, Equation, PointToPointConstraint, Quaternion, RotationalMotorEquation, Vec3 } from 'cannon-es';
+import { detAtan2 } from '../../core/math/det-math';
 
 const _q = new Quaternion();
 const _q2 = new Quaternion();
@@ -139,7 +140,7 @@ export class SpiderHinge extends PointToPointConstraint {
       s = -s;
       w = -w;
     }
-    return 2 * Math.atan2(s, w);
+    return 2 * detAtan2(s, w);
   }
 
   /** Relative angular velocity about the parent's world axis (= dθ/dt for a well-kept hinge). */
@@ -172,7 +173,7 @@ export class SpiderHinge extends PointToPointConstraint {
     _t1.cross(_axis, _e);
     const sin = _e.length();
     const cos = _t1.dot(_axis);
-    if (sin > 1e-12) _e.scale(Math.atan2(sin, cos) / sin, _e);
+    if (sin > 1e-12) _e.scale(detAtan2(sin, cos) / sin, _e);
     else if (cos < 0) _e.copy(this.rot1.t).scale(Math.PI, _e); // antiparallel: any perpendicular
     this.rot1.gap = _e.dot(this.rot1.t);
     this.rot2.gap = _e.dot(this.rot2.t);
