@@ -153,11 +153,6 @@ test('a small run advances, plots its generations, replays its champion, and giv
 });
 
 test('the browser champion file is byte for byte the cli train file', async ({ page }) => {
-  test.fixme(
-    true,
-    'the champion fitness still differs from cli train in its 13th digit: some math in core/sim/cannon-es still uses the engine\'s Math.* ' +
-      '(see tests/e2e/determinism.spec.ts and src/core/math/det-math.ts); remove this fixme once that is complete',
-  );
   test.setTimeout(240_000);
   await openApp(page, '/?quality=low');
   const dir = mkdtempSync(join(tmpdir(), 'spider-e2e-'));
