@@ -4,22 +4,14 @@
  * the pure loaders and reports a GenomeLoadResult: the caller applies a good one and shows a bad
  * one's message; nothing here changes app state.
  */
+import { downloadBlob } from '../export/download';
 import { loadGenomeText, isSubstrateFileName, type MultineatImportOptions } from './genome-load';
 import { loadFailure, type GenomeLoadResult } from './load-result';
 import { genomeFromShareHash, shareUrl } from './share-link';
 
 /** Saves text as a file through a temporary object URL. */
 export function downloadText(text: string, fileName: string, type = 'application/json'): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = fileName;
-  a.style.display = 'none';
-  document.body.appendChild(a);
-  a.click();
-  a.remove();
-  // the download has started once click() returns; revoke on the next turn to be safe
-  setTimeout(() => URL.revokeObjectURL(url), 0);
+  downloadBlob(new Blob([text], { type }), fileName);
 }
 
 /**
