@@ -6,17 +6,16 @@ import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import * as genomeHandler from '../../src/evolution/evaluate-genome';
 import type { GenomeEvaluation, GenomeJob } from '../../src/evolution/evaluate-genome';
 import { EvolutionRun, type EvolutionReporter, type GenerationRecord, type GenomeEvaluator } from '../../src/evolution/evolution-run';
-import { NodeWorkerEndpoint } from '../../src/evolution/node-worker-endpoint';
 import { defaultRunSettings } from '../../src/evolution/run-settings';
 import { SerialEvaluator } from '../../src/evolution/serial-evaluator';
 import { WorkerPool, type WorkerPoolOptions } from '../../src/evolution/worker-pool';
 import { faultyGenomeContext, thrownReason, type FaultyGenomeContext, type PlannedFault } from '../fixtures/workers/faulty-genome';
+import { trackedThreadFactory, type TrackedThread } from '../fixtures/workers/tracked-threads';
 
-const ENTRY = new URL('../fixtures/workers/test-node-worker.ts', import.meta.url);
 // Tiny episodes and a small population keep this file to seconds.
 const SETTINGS = defaultRunSettings('walk', { seed: 4242, populationSize: 8, task: { seconds: 0.25, preparationSeconds: 0.25 } });
 
-let threads: { endpoint: NodeWorkerEndpoint; exited: boolean }[] = [];
+const threads: TrackedThread[] = [];
 let pools: WorkerPool<GenomeJob, GenomeEvaluation, FaultyGenomeContext>[] = [];
 
 function faultyPool(faults: readonly PlannedFault[], extra: Partial<WorkerPoolOptions<FaultyGenomeContext>> = {}): GenomeEvaluator {
@@ -24,13 +23,7 @@ function faultyPool(faults: readonly PlannedFault[], extra: Partial<WorkerPoolOp
     size: 2,
     handler: 'faulty-genome',
     context: faultyGenomeContext(SETTINGS, faults),
-    factory: () => {
-      const endpoint = new NodeWorkerEndpoint({ entry: ENTRY });
-      const thread = { endpoint, exited: false };
-      endpoint.worker.on('exit', () => (thread.exited = true));
-      threads.push(thread);
-      return endpoint;
-    },
+    factory: trackedThreadFactory(threads),
     ...extra,
   });
   pools.push(pool);
@@ -80,7 +73,7 @@ afterEach(async () => {
   await Promise.all(pools.map((p) => p.close()));
   expect(threads.filter((t) => !t.exited)).toEqual([]); // every thread is gone, replacements included
   pools = [];
-  threads = [];
+  threads.length = 0;
 });
 
 describe('a generation over faulty worker threads', () => {

@@ -3,17 +3,17 @@
 // a worker terminated from outside, a throw, an endless loop.
 import { afterEach, describe, expect, it } from 'vitest';
 import type { Outcome } from '../../src/evolution/batch-evaluator';
-import { NodeWorkerEndpoint, createNodeWorkerPool, defaultNodePoolSize } from '../../src/evolution/node-worker-endpoint';
+import { createNodeWorkerPool, defaultNodePoolSize } from '../../src/evolution/node-worker-endpoint';
 import type { ProbeResult } from '../../src/evolution/probe-job';
 import { SerialEvaluator } from '../../src/evolution/serial-evaluator';
 import { WorkerPool, type WorkerPoolOptions } from '../../src/evolution/worker-pool';
 import * as faulty from '../fixtures/workers/faulty-job';
+import { trackedThreadFactory, type TrackedThread } from '../fixtures/workers/tracked-threads';
 
-const ENTRY = new URL('../fixtures/workers/test-node-worker.ts', import.meta.url);
 type Job = faulty.FaultyJob;
 
 /** Every thread made by a test, with whether it has exited. */
-let threads: { endpoint: NodeWorkerEndpoint; exited: boolean }[] = [];
+const threads: TrackedThread[] = [];
 let pools: WorkerPool<Job, ProbeResult, faulty.FaultyContext>[] = [];
 
 function makePool(
@@ -25,13 +25,7 @@ function makePool(
     size,
     handler: 'faulty',
     context,
-    factory: () => {
-      const endpoint = new NodeWorkerEndpoint({ entry: ENTRY });
-      const thread = { endpoint, exited: false };
-      endpoint.worker.on('exit', () => (thread.exited = true));
-      threads.push(thread);
-      return endpoint;
-    },
+    factory: trackedThreadFactory(threads),
     ...extra,
   });
   pools.push(pool);
@@ -57,7 +51,7 @@ afterEach(async () => {
   // close() resolves only once every thread is gone, so nothing keeps vitest alive.
   expect(threads.filter((t) => !t.exited)).toEqual([]);
   pools = [];
-  threads = [];
+  threads.length = 0;
 });
 
 describe('WorkerPool over Node worker threads', () => {
