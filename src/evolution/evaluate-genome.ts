@@ -45,11 +45,18 @@ export interface PreparedEvaluation {
   decoder: SubstrateDecoder;
   /** The lead-in as the episode takes it; a genome file's network is decoded here, once. */
   leadIn: LeadInOptions | null;
+  /** The task's worst fitness, which a trial with a non-finite fitness counts as. */
+  worstFitness: number;
 }
 
 export function prepareEvaluation(settings: RunSettings): PreparedEvaluation {
   const lead = settings.evaluation.leadIn;
-  return { settings, decoder: new SubstrateDecoder(settings.substrate), leadIn: lead ? leadInOptions(lead) : null };
+  return {
+    settings,
+    decoder: new SubstrateDecoder(settings.substrate),
+    leadIn: lead ? leadInOptions(lead) : null,
+    worstFitness: createTask(settings.task).worstFitness,
+  };
 }
 
 function leadInOptions(lead: LeadInSettings): LeadInOptions {
@@ -79,11 +86,10 @@ export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): Ge
     });
     trials.push({ seed, fitness: r.fitness, end: r.end, reason: r.reason, summary: r.summary, leadInSeconds: r.leadInSeconds });
   }
-  return { fitness: aggregateFitness(trials, settings), connections: connectionCount(network), trials };
+  return { fitness: aggregateFitness(trials, settings, prep.worstFitness), connections: connectionCount(network), trials };
 }
 
-function aggregateFitness(trials: readonly TrialOutcome[], settings: RunSettings): number {
-  const worst = createTask(settings.task).worstFitness;
+function aggregateFitness(trials: readonly TrialOutcome[], settings: RunSettings, worst: number): number {
   const values = trials.map((t) => (Number.isFinite(t.fitness) ? t.fitness : worst));
   if (settings.evaluation.aggregate === 'min') return Math.min(...values);
   return values.reduce((a, b) => a + b, 0) / values.length;
