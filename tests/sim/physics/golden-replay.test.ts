@@ -1,0 +1,54 @@
+/**
+ * Golden replay: the committed walk-s1 champion (training/runs/walk-s1.json), re-evaluated exactly
+ * as the trainer scored it, must reproduce the run log's best fitness to the last bit. The
+ * committed checkpoints resume exactly only while physics and maths are unchanged; this test is
+ * the tripwire for that. The genome file lacks the run's `evaluation` and `spider` settings, so
+ * they come from the run's checkpoint (which the file is checked against); the episode seed is
+ * the trainer's: (run seed, the champion's generation, its genome id, trial 0).
+ */
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { parseGenomeFile } from '../../../src/core/genome-io/genome-file';
+import { restoreCheckpoint } from '../../../src/evolution/checkpoint';
+import { evaluateGenomeWith, prepareEvaluation } from '../../../src/evolution/evaluate-genome';
+import type { GenerationRecord } from '../../../src/evolution/evolution-run';
+
+const RUNS = new URL('../../../training/runs/', import.meta.url);
+const CHANGED =
+  'physics or maths changed: the walk-s1 champion no longer scores what the trainer logged, ' +
+  'so the committed checkpoints in training/runs/ no longer resume exactly';
+
+function readRunFile(name: string): string {
+  return readFileSync(new URL(name, RUNS), 'utf8');
+}
+
+describe('golden replay of the committed walk-s1 champion', () => {
+  const champion = parseGenomeFile(readRunFile('walk-s1.json'), 'walk-s1.json');
+  const run = restoreCheckpoint(readRunFile('walk-s1.checkpoint.json'), 'walk-s1.checkpoint.json');
+  const log = readRunFile('walk-s1.log.jsonl')
+    .split('\n')
+    .filter((line) => line.trim() !== '')
+    .map((line) => JSON.parse(line) as GenerationRecord);
+  const last = log[log.length - 1]!;
+  const settings = run.settings;
+  const generation = champion.provenance.generation;
+
+  it('the champion file, checkpoint and log describe the same run and genome', () => {
+    expect(champion.substrate).toEqual(settings.substrate);
+    expect(champion.controller).toEqual(settings.controller);
+    expect(champion.sensors ?? {}).toEqual(settings.sensors);
+    expect(champion.task).toEqual(settings.task);
+    expect(champion.seed).toBe(settings.seed);
+    expect(run.champion()?.genome).toEqual(champion.genome);
+    expect(run.champion()?.generation).toBe(generation);
+    expect(last.bestGenomeId).toBe(champion.genome.id);
+    expect(champion.provenance.fitness).toBe(last.best);
+  });
+
+  it('re-scores bit-identically to the log', () => {
+    const result = evaluateGenomeWith(prepareEvaluation(settings), { id: champion.genome.id, generation, genome: champion.genome });
+    expect(result.fitness, CHANGED).toBe(last.best);
+    const scoredIn = log.find((record) => record.generation === generation)!;
+    expect(JSON.parse(JSON.stringify(result.trials[0]!.summary)), CHANGED).toEqual(scoredIn.bestSummary);
+  });
+});
