@@ -9,10 +9,10 @@ import { Episode } from '../sim/episode';
 import { RestPoseController } from '../sim/gaits/rest-pose';
 import { SineGaitController } from '../sim/gaits/sine-gait';
 import { createSpider, type SpiderOptions, type SpiderPhysics } from '../sim/physics/spider';
-import type { Vec3Out } from '../sim/spider-api';
 import type { JointRanges } from '../sim/actuators';
 import type { BodyVisual } from './scene/body-visual';
 import { visualsFromMorphology } from './scene/morphology-visuals';
+import { EpisodeSession } from './episode-session';
 import type { SimSession } from './session';
 
 /** The scripted controllers the sandbox offers, by id (the panel shows friendlier labels). */
@@ -37,55 +37,26 @@ function controllerFor(name: string, joints: JointRanges): Controller {
   return make(joints);
 }
 
-class SandboxSession implements SimSession {
+class SandboxSession extends EpisodeSession implements SimSession {
   readonly controllerNames = SANDBOX_CONTROLLERS;
-  private episode!: Episode;
+  protected episode!: Episode;
   private physics!: SpiderPhysics;
   private name: string;
-  private failure: string | null = null;
 
   constructor(private readonly options: SandboxOptions) {
+    super();
     this.name = options.controller ?? 'sine';
     this.build(); // throws on an unknown controller name
   }
 
-  get controlDt(): number {
-    return this.episode.dt;
-  }
-  get time(): number {
-    return this.episode.spider.time;
-  }
   get controllerName(): string {
     return this.name;
-  }
-  get bodyCount(): number {
-    return this.episode.spider.bodyCount;
   }
   /** The current spider's rig (shapes for the renderer). */
   get morphology(): SpiderPhysics['morphology'] {
     return this.physics.morphology;
   }
-  /** The episode's phase: 'preparation' for the first second, then 'scored'. */
-  get phase(): string {
-    return this.episode.phase;
-  }
 
-  step(): void {
-    if (this.failure !== null) return;
-    if (!this.episode.step()) {
-      const r = this.episode.result();
-      this.failure = `${r.end}${r.reason ? `: ${r.reason}` : ''}`;
-    }
-  }
-  readBodyPoses(out: Float64Array): void {
-    this.episode.spider.readBodyPoses(out);
-  }
-  sternumPosition(out: Vec3Out): Vec3Out {
-    return this.episode.spider.sternumPosition(out);
-  }
-  health(): string | null {
-    return this.failure;
-  }
   setController(name: string): void {
     const controller = controllerFor(name, this.episode.spider);
     this.episode.setController(controller);

@@ -11,6 +11,7 @@ import { ControllerSwitcher, type IncomingState } from '../../control/switcher';
 import { Episode } from '../../sim/episode';
 import { createSpider, type SpiderPhysics } from '../../sim/physics/spider';
 import type { Vec3Out } from '../../sim/spider-api';
+import { EpisodeSession } from '../episode-session';
 import type { SimSession } from '../session';
 import { SLOT_NAMES, type SlotFill, type SlotName } from './champion-slots';
 
@@ -29,16 +30,15 @@ function isSlot(name: string): name is SlotName {
   return (SLOT_NAMES as readonly string[]).includes(name);
 }
 
-export class DriveSession implements SimSession {
+export class DriveSession extends EpisodeSession implements SimSession {
   readonly controllerNames: readonly string[] = SLOT_NAMES;
   private readonly fills: Record<SlotName, SlotFill>;
   private active: SlotName;
-  private episode!: Episode;
+  protected episode!: Episode;
   private spider!: SpiderPhysics;
   private controllers!: Record<SlotName, Controller>;
   private switcher!: ControllerSwitcher<SlotName>;
   private incomingState: IncomingState;
-  private failure: string | null = null;
   private readonly start: Vec3Out = { x: 0, y: 0, z: 0 };
   private readonly scratch: Vec3Out = { x: 0, y: 0, z: 0 };
   private readonly marks: SwitchMark[] = [];
@@ -46,26 +46,15 @@ export class DriveSession implements SimSession {
   revision = 0;
 
   constructor(fills: Record<SlotName, SlotFill>, initial: SlotName = 'stand', incoming: IncomingState = 'reset') {
+    super();
     this.fills = { ...fills };
     this.active = initial;
     this.incomingState = incoming;
     this.build();
   }
 
-  get controlDt(): number {
-    return this.episode.dt;
-  }
-  get time(): number {
-    return this.spider.time;
-  }
   get controllerName(): string {
     return this.active;
-  }
-  get bodyCount(): number {
-    return this.spider.bodyCount;
-  }
-  get phase(): string {
-    return this.episode.phase;
   }
   get morphology(): SpiderPhysics['morphology'] {
     return this.spider.morphology;
@@ -107,23 +96,6 @@ export class DriveSession implements SimSession {
   distance(): number {
     this.spider.sternumPosition(this.scratch);
     return Math.hypot(this.scratch.x - this.start.x, this.scratch.z - this.start.z);
-  }
-
-  step(): void {
-    if (this.failure !== null) return;
-    if (!this.episode.step()) {
-      const r = this.episode.result();
-      this.failure = `${r.end}${r.reason ? `: ${r.reason}` : ''}`;
-    }
-  }
-  readBodyPoses(out: Float64Array): void {
-    this.spider.readBodyPoses(out);
-  }
-  sternumPosition(out: Vec3Out): Vec3Out {
-    return this.spider.sternumPosition(out);
-  }
-  health(): string | null {
-    return this.failure;
   }
 
   /** Switch slot; the body keeps its state (see `incoming` for the network's). No-op if active. */

@@ -8,6 +8,8 @@ import { analyseResponsiveness, responsivenessRun, type ResponsivenessResult } f
 import { responsivenessSettings, type ResponsivenessSettings, type ResponsivenessSettingsInput } from '../../control/settings';
 import type { ControllerPair, SwitchingRun } from '../../control/switching-run';
 import type { Vec3Out } from '../../sim/spider-api';
+import type { Episode } from '../../sim/episode';
+import { EpisodeSession } from '../episode-session';
 import type { SimSession } from '../session';
 import type { SlotFill, SlotName } from './champion-slots';
 import type { SwitchMark } from './drive-session';
@@ -25,37 +27,28 @@ export function controllerPair(fills: Record<SlotName, SlotFill>): ControllerPai
   return { stand: spec(fills.stand), walk: spec(fills.walk) };
 }
 
-export class ExperimentSession implements SimSession {
+export class ExperimentSession extends EpisodeSession implements SimSession {
   readonly settings: ResponsivenessSettings;
   private run: SwitchingRun;
   private readonly start: Vec3Out = { x: 0, y: 0, z: 0 };
   private readonly p: Vec3Out = { x: 0, y: 0, z: 0 };
   private resultNow: ResponsivenessResult | null = null;
-  private failure: string | null = null;
 
   constructor(
     private readonly pair: ControllerPair,
     input: ResponsivenessSettingsInput = {},
   ) {
+    super();
     this.settings = responsivenessSettings(input);
     this.run = responsivenessRun(pair, this.settings);
     this.run.episode.spider.sternumPosition(this.start);
   }
 
-  get controlDt(): number {
-    return this.run.dt;
-  }
-  get time(): number {
-    return this.run.episode.spider.time;
+  protected get episode(): Episode {
+    return this.run.episode;
   }
   get controllerName(): string {
     return this.run.switcher.active;
-  }
-  get bodyCount(): number {
-    return this.run.episode.spider.bodyCount;
-  }
-  get phase(): string {
-    return this.run.episode.phase;
   }
   get done(): boolean {
     return this.run.done;
@@ -83,21 +76,13 @@ export class ExperimentSession implements SimSession {
       .map((ph) => ({ time: prep + ph.start * this.run.dt, slot: ph.role }));
   }
 
-  step(): void {
+  /** Steps the switching schedule (not the bare episode) and analyses the run once it is done. */
+  override step(): void {
     if (this.resultNow || this.failure) return;
     if (!this.run.step() && this.run.done) {
       if (this.run.end !== 'completed') this.failure = `${this.run.end}: ${this.run.reason ?? ''}`;
       this.resultNow = analyseResponsiveness(this.run, this.pair, this.settings);
     }
-  }
-  readBodyPoses(out: Float64Array): void {
-    this.run.episode.spider.readBodyPoses(out);
-  }
-  sternumPosition(out: Vec3Out): Vec3Out {
-    return this.run.episode.spider.sternumPosition(out);
-  }
-  health(): string | null {
-    return this.failure;
   }
   /** Starts the experiment again from a fresh spider. */
   reset(): void {

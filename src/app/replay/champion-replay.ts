@@ -9,11 +9,11 @@ import { controllerFromGenome, type NetworkController } from '../../core/hyperne
 import type { Substrate } from '../../core/hyperneat/substrate';
 import type { NetworkControllerSettings } from '../../core/hyperneat/network-controller';
 import { evaluationSeed } from '../../core/rng/rng';
-import { Episode, type EpisodeOptions } from '../../sim/episode';
-import { createSpider, type SpiderOptions, type SpiderPhysics } from '../../sim/physics/spider';
-import type { Vec3Out } from '../../sim/spider-api';
+import { Episode, type EpisodeOptions, type EpisodeResult } from '../../sim/episode';
+import { createSpider, type SpiderOptions } from '../../sim/physics/spider';
 import type { TaskSettings } from '../../sim/tasks/registry';
 import type { StoredSensorSettings } from '../../core/genome-io/genome-file';
+import { EpisodeSession } from '../episode-session';
 import type { SimSession } from '../session';
 
 export interface ReplaySubject {
@@ -30,36 +30,23 @@ export interface ReplaySubject {
   perturbation?: EpisodeOptions['perturbation'];
 }
 
-export class ChampionReplay implements SimSession {
+export class ChampionReplay extends EpisodeSession implements SimSession {
   private subject: ReplaySubject;
-  private episode!: Episode;
-  private spider!: SpiderPhysics;
+  protected episode!: Episode;
   private network!: NetworkController;
-  private failure: string | null = null;
   /** Completed replays of the current subject (the label shows it). */
   laps = 0;
   /** Fitness the last completed replay scored (equals the subject's, the episode being the same). */
   lastLapFitness: number | null = null;
 
   constructor(subject: ReplaySubject) {
+    super();
     this.subject = subject;
     this.build();
   }
 
-  get controlDt(): number {
-    return this.episode.dt;
-  }
-  get time(): number {
-    return this.spider.time;
-  }
   get controllerName(): string {
     return `champion g${this.subject.generation}`;
-  }
-  get bodyCount(): number {
-    return this.spider.bodyCount;
-  }
-  get phase(): string {
-    return this.episode.phase;
   }
   get current(): ReplaySubject {
     return this.subject;
@@ -77,28 +64,6 @@ export class ChampionReplay implements SimSession {
     return `generation ${this.subject.generation} champion · fitness ${this.subject.fitness.toFixed(3)}`;
   }
 
-  step(): void {
-    if (this.failure !== null) return;
-    if (!this.episode.step()) {
-      const r = this.episode.result();
-      if (r.end === 'unhealthy' || r.end === 'controller-error') {
-        this.failure = `${r.end}${r.reason ? `: ${r.reason}` : ''}`;
-        return;
-      }
-      this.laps++;
-      this.lastLapFitness = r.fitness;
-      this.build(); // the replay loops
-    }
-  }
-  readBodyPoses(out: Float64Array): void {
-    this.spider.readBodyPoses(out);
-  }
-  sternumPosition(out: Vec3Out): Vec3Out {
-    return this.spider.sternumPosition(out);
-  }
-  health(): string | null {
-    return this.failure;
-  }
   reset(): void {
     this.build();
   }
@@ -110,10 +75,20 @@ export class ChampionReplay implements SimSession {
     this.build();
   }
 
+  /** A failure stops the replay; any other end is a finished lap, and the replay loops. */
+  protected override episodeEnded(result: EpisodeResult): void {
+    if (result.end === 'unhealthy' || result.end === 'controller-error') {
+      super.episodeEnded(result);
+      return;
+    }
+    this.laps++;
+    this.lastLapFitness = result.fitness;
+    this.build();
+  }
+
   private build(): void {
     const s = this.subject;
     const spider = createSpider(s.spider ?? {});
-    this.spider = spider;
     this.network = controllerFromGenome(s.genome, s.substrate, s.controller);
     // Trial 0's seed: the episode the champion's (first) fitness came from.
     const seed = evaluationSeed(s.runSeed, s.generation, s.genome.id, 0);
