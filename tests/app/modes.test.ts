@@ -2,38 +2,11 @@ import { describe, expect, it } from 'vitest';
 import { AppCore, type AppMode } from '../../src/app/app-core';
 import { ModeSwitch } from '../../src/app/modes';
 import type { SimSession } from '../../src/app/session';
-
-function session(name: string): SimSession {
-  let steps = 0;
-  return {
-    controlDt: 1 / 60,
-    get time() {
-      return steps / 60;
-    },
-    controllerName: name,
-    bodyCount: 1,
-    step() {
-      steps++;
-    },
-    readBodyPoses(out) {
-      out.fill(0);
-    },
-    sternumPosition(out) {
-      out.x = 0;
-      out.y = 1;
-      out.z = steps;
-      return out;
-    },
-    health: () => null,
-    reset() {
-      steps = 0;
-    },
-  };
-}
+import { fakeSession } from '../fixtures/app/fake-session';
 
 describe('ModeSwitch', () => {
   it('shows each mode its own session, keeps them alive, and tells the views', () => {
-    const sessions: Record<AppMode, SimSession> = { drive: session('d'), evolve: session('e'), sandbox: session('s') };
+    const sessions: Record<AppMode, SimSession> = { drive: fakeSession('d'), evolve: fakeSession('e'), sandbox: fakeSession('s') };
     const entered: AppMode[] = [];
     const core = new AppCore('sandbox', sessions.sandbox);
     const modes = new ModeSwitch(core, { session: (m) => sessions[m], entered: (m) => entered.push(m) });
@@ -50,14 +23,14 @@ describe('ModeSwitch', () => {
   });
 
   it('refresh swaps in a mode session that changed only when that mode is on', () => {
-    const sessions: Record<AppMode, SimSession> = { drive: session('d'), evolve: session('e'), sandbox: session('s') };
+    const sessions: Record<AppMode, SimSession> = { drive: fakeSession('d'), evolve: fakeSession('e'), sandbox: fakeSession('s') };
     const core = new AppCore('drive', sessions.drive);
     const modes = new ModeSwitch(core, { session: (m) => sessions[m], entered: () => {} });
-    sessions.evolve = session('e2');
+    sessions.evolve = fakeSession('e2');
     modes.refresh('evolve');
     expect(core.current).toBe(sessions.drive);
     modes.set('evolve');
-    sessions.evolve = session('e3');
+    sessions.evolve = fakeSession('e3');
     modes.refresh('evolve');
     expect(core.state().controller).toBe('e3');
   });

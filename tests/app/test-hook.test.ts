@@ -1,46 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { AppCore } from '../../src/app/app-core';
-import type { SimSession } from '../../src/app/session';
 import { createTestHook } from '../../src/app/test-hook';
-
-function session(): SimSession {
-  let steps = 0;
-  let controller = 'rest';
-  return {
-    controlDt: 1 / 60,
-    get time() {
-      return steps / 60;
-    },
-    get controllerName() {
-      return controller;
-    },
-    controllerNames: ['rest', 'sine'],
-    setController(name) {
-      controller = name;
-    },
-    bodyCount: 1,
-    step() {
-      steps++;
-    },
-    readBodyPoses(out) {
-      out.fill(0);
-    },
-    sternumPosition(out) {
-      out.x = 0;
-      out.y = 1;
-      out.z = steps;
-      return out;
-    },
-    health: () => null,
-    reset() {
-      steps = 0;
-    },
-  };
-}
+import { fakeSession } from '../fixtures/app/fake-session';
 
 describe('test hook', () => {
   it('acts through AppCore and returns the new state', () => {
-    const core = new AppCore('sandbox', session());
+    const core = new AppCore('sandbox', fakeSession('rest', ['rest', 'sine']));
     const hook = createTestHook(core, () => {});
     expect(hook.controllers()).toEqual(['rest', 'sine']);
     expect(hook.setController('sine').controller).toBe('sine');
@@ -55,7 +20,7 @@ describe('test hook', () => {
   });
 
   it('frames(n) resolves after n rendered frames', async () => {
-    const core = new AppCore('sandbox', session());
+    const core = new AppCore('sandbox', fakeSession('rest', ['rest', 'sine']));
     let frameCallback: () => void = () => {};
     const hook = createTestHook(core, (cb) => {
       frameCallback = cb;
