@@ -21,6 +21,9 @@ export class SolverRows {
   vl = new Float64Array(0); // 6 per body: vlambda, wlambda
   /** 6 per body: scratch for a block solve's velocity change (as long as vl). */
   dv = new Float64Array(0);
+  /** linkFriction's scratch: the step's contact and friction row indices. */
+  private readonly contactRows: number[] = [];
+  private readonly frictionRows: number[] = [];
 
   /** Room for n rows and nb bodies. */
   ensure(n: number, nb: number): void {
@@ -108,8 +111,11 @@ export class SolverRows {
   /** Links each friction row to its contact row (rowContact), for the Coulomb bound. */
   linkFriction(eqs: readonly Equation[]): void {
     // Contacts and friction pairs both appear in narrowphase order; pair them up in sequence.
-    const contacts: number[] = [];
-    const frictions: number[] = [];
+    // The index lists are reused between steps (emptied, not reallocated).
+    const contacts = this.contactRows;
+    const frictions = this.frictionRows;
+    contacts.length = 0;
+    frictions.length = 0;
     for (let r = 0; r < eqs.length; r++) {
       const e = eqs[r]!;
       if (e instanceof ContactEquation) contacts.push(r);
@@ -119,7 +125,8 @@ export class SolverRows {
     for (let k = 0; k < contacts.length; k++) {
       const cr = contacts[k]!;
       const c = eqs[cr] as ContactEquation;
-      for (const fr of [frictions[2 * k]!, frictions[2 * k + 1]!]) {
+      for (let side = 0; side < 2; side++) {
+        const fr = frictions[2 * k + side]!;
         const f = eqs[fr] as FrictionEquation;
         if (f.bi === c.bi && f.bj === c.bj && f.ri.almostEquals(c.ri, 0)) this.rowContact[fr] = cr;
       }
