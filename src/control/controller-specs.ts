@@ -3,7 +3,8 @@
  * before any champion exists), and decoded genomes. A genome is decoded once; every run builds
  * its own NetworkController over the decoded network, so runs share no state.
  */
-import { NetworkController, type NetworkControllerSettings } from '../core/hyperneat/network-controller';
+import type { NetworkControllerSettings } from '../core/hyperneat/network-controller';
+import { spiderNetworkController } from '../sim/spider-controller';
 import { decodeGenome } from '../core/hyperneat/decode';
 import type { Substrate } from '../core/hyperneat/substrate';
 import type { GenomeData } from '../core/neat/genome-types';
@@ -26,7 +27,7 @@ export function genomeSpec(
   sensors?: SensorSettings,
 ): ControllerSpec {
   const network = decodeGenome(genome, substrate);
-  const spec: ControllerSpec = { label, create: () => new NetworkController(network, controller) };
+  const spec: ControllerSpec = { label, create: () => spiderNetworkController(network, controller) };
   return sensors ? { ...spec, sensors } : spec;
 }
 

@@ -6,7 +6,7 @@
  * lead-in's length, drawn by the episode from that seed).
  */
 import { SubstrateDecoder } from '../core/hyperneat/decode';
-import { NetworkController } from '../core/hyperneat/network-controller';
+import { spiderNetworkController } from '../sim/spider-controller';
 import { connectionCount } from '../core/network/network-data';
 import type { GenomeData } from '../core/neat/genome-types';
 import { evaluationSeed } from '../core/rng/rng';
@@ -68,13 +68,13 @@ function leadInOptions(lead: LeadInSettings): LeadInOptions {
   const file = c.genomeFile;
   const network = new SubstrateDecoder(file.substrate).decode(file.genome);
   // A file without sensor settings was evolved with the defaults, whatever this run uses.
-  return { controller: new NetworkController(network, file.controller), seconds, sensors: file.sensors ?? {} };
+  return { controller: spiderNetworkController(network, file.controller), seconds, sensors: file.sensors ?? {} };
 }
 
 export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): GenomeEvaluation {
   const { settings, decoder } = prep;
   const network = decoder.decode(job.genome);
-  const controller = new NetworkController(network, settings.controller);
+  const controller = spiderNetworkController(network, settings.controller);
   const trials: TrialOutcome[] = [];
   for (let trial = 0; trial < settings.evaluation.trials; trial++) {
     const seed = evaluationSeed(settings.seed, job.generation, job.id, trial);

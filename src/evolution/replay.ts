@@ -3,7 +3,7 @@
  * champion replays use. The episode goes on past the task's own stopping rules (a fall, a
  * hopeless walker), so what is measured is what the controller really does for that long.
  */
-import { controllerFromGenome } from '../core/hyperneat/network-controller';
+import { spiderControllerFromGenome } from '../sim/spider-controller';
 import type { NetworkControllerSettings } from '../core/hyperneat/network-controller';
 import type { Substrate } from '../core/hyperneat/substrate';
 import type { GenomeData } from '../core/neat/genome-types';
@@ -24,6 +24,6 @@ export interface ReplayInput {
 
 export function replayGenome(input: ReplayInput, seconds: number, options: EpisodeOptions = {}): EpisodeResult {
   const settings = taskSettings(typeof input.task === 'string' ? { task: input.task } : input.task);
-  const controller = controllerFromGenome(input.genome, input.substrate, input.controller);
+  const controller = spiderControllerFromGenome(input.genome, input.substrate, input.controller);
   return runEpisode(controller, { ...settings, seconds }, input.seed ?? 0, { sensors: input.sensors, ...options, seconds, ignoreTaskStop: true });
 }

@@ -8,13 +8,10 @@
 import { LEG_COUNT, SEGMENT_COUNT, SLOT_COUNT, jointSlot } from '../core/layout/body-grid';
 import { normaliseJointAngle } from './sensors';
 import { ACTUATED_JOINT_COUNT } from './spider-api';
+import type { ActuatedJointRanges } from './morphology/joint-ranges';
 
 /** Per-joint ranges and rest angles (radians, 40 values each), as a SpiderSim exposes them. */
-export interface JointRanges {
-  readonly lowerLimits: Float64Array;
-  readonly upperLimits: Float64Array;
-  readonly restAngles: Float64Array;
-}
+export type JointRanges = ActuatedJointRanges;
 
 /** The target angle of one output value (clamped to [-1, 1]; NaN → the middle). */
 export function denormaliseJointAngle(value: number, lower: number, upper: number): number {

@@ -4,7 +4,7 @@
  */
 import { detAcos, detAsin, detAtan, detAtan2, detCos, detExp, detExpm1, detLog, detSin, detTanh } from '../../src/core/math/det-math';
 import { parseMultineatGenome } from '../../src/core/genome-io/multineat-genome';
-import { NetworkController } from '../../src/core/hyperneat/network-controller';
+import { spiderNetworkController } from '../../src/sim/spider-controller';
 import { Rng, evaluationSeed } from '../../src/core/rng/rng';
 import { evaluateGenomeWith, prepareEvaluation } from '../../src/evolution/evaluate-genome';
 import { defaultRunSettings } from '../../src/evolution/run-settings';
@@ -63,7 +63,7 @@ export function episodeProbe(walkText: string, standText: string, seconds: numbe
   const genome = parseMultineatGenome(walkText);
   const settings = defaultRunSettings('walk', { seed: 5, task: { seconds } });
   const prep = prepareEvaluation(settings);
-  const controller = new NetworkController(prep.decoder.decode(genome), settings.controller);
+  const controller = spiderNetworkController(prep.decoder.decode(genome), settings.controller);
   const seed = evaluationSeed(settings.seed, 0, genome.id, 0);
   const r = runEpisode(controller, settings.task, seed, { spider: settings.spider, sensors: settings.sensors, trace: true });
   const t = r.trace!;

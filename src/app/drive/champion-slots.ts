@@ -6,11 +6,11 @@
 import type { Controller } from '../../core/controller';
 import type { GenomeFile } from '../../core/genome-io/genome-file';
 import { parseGenomeFile } from '../../core/genome-io/genome-file';
-import { controllerFromGenome } from '../../core/hyperneat/network-controller';
 import { connectionCount } from '../../core/network/network-data';
 import { SubstrateDecoder } from '../../core/hyperneat/decode';
 import type { JointRanges } from '../../sim/actuators';
 import { RestPoseController } from '../../sim/gaits/rest-pose';
+import { spiderControllerFromGenome } from '../../sim/spider-controller';
 import { DEFAULT_SENSOR_SETTINGS, type SensorSettings } from '../../sim/sensors';
 import { SineGaitController } from '../../sim/gaits/sine-gait';
 
@@ -50,7 +50,7 @@ export function genomeFill(file: GenomeFile, origin: Exclude<SlotOrigin, 'script
     file,
     connections: connectionCount(network),
     ...(file.sensors ? { sensors: { ...DEFAULT_SENSOR_SETTINGS, ...file.sensors } } : {}),
-    make: () => controllerFromGenome(file.genome, decoder, file.controller),
+    make: () => spiderControllerFromGenome(file.genome, decoder, file.controller),
   };
 }
 

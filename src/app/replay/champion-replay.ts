@@ -5,7 +5,8 @@
  * it starts again; a new champion replaces it at the next restart or at once (`replace`).
  */
 import type { GenomeData } from '../../core/neat/genome-types';
-import { controllerFromGenome, type NetworkController } from '../../core/hyperneat/network-controller';
+import type { NetworkController } from '../../core/hyperneat/network-controller';
+import { spiderControllerFromGenome } from '../../sim/spider-controller';
 import type { Substrate } from '../../core/hyperneat/substrate';
 import type { NetworkControllerSettings } from '../../core/hyperneat/network-controller';
 import { evaluationSeed } from '../../core/rng/rng';
@@ -89,7 +90,7 @@ export class ChampionReplay extends EpisodeSession implements SimSession {
   private build(): void {
     const s = this.subject;
     const spider = createSpider(s.spider ?? {});
-    this.network = controllerFromGenome(s.genome, s.substrate, s.controller);
+    this.network = spiderControllerFromGenome(s.genome, s.substrate, s.controller);
     // Trial 0's seed: the episode the champion's (first) fitness came from.
     const seed = evaluationSeed(s.runSeed, s.generation, s.genome.id, 0);
     this.episode = new Episode(this.network, s.task, seed, {

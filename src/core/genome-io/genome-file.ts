@@ -84,7 +84,12 @@ function canonical(f: GenomeFile): Record<string, unknown> {
       outputActivation: s.outputActivation,
       maxWeight: s.maxWeight,
     },
-    controller: { activationsPerStep: f.controller.activationsPerStep, recurrentState: f.controller.recurrentState },
+    controller: {
+      activationsPerStep: f.controller.activationsPerStep,
+      recurrentState: f.controller.recurrentState,
+      // written only when not the default, so files from before the option keep their bytes
+      ...(f.controller.outputOrigin !== undefined && f.controller.outputOrigin !== 'mid-range' ? { outputOrigin: f.controller.outputOrigin } : {}),
+    },
   };
   if (f.sensors !== undefined) {
     const n = f.sensors;

@@ -3,14 +3,14 @@
  * inputs. The simplest thing that stands, and the baseline the stand task is measured against.
  */
 import type { Controller } from '../../core/controller';
-import { targetsToOutputs, type JointRanges } from '../actuators';
-import { SLOT_COUNT } from '../../core/layout/body-grid';
+import type { JointRanges } from '../actuators';
+import { restPoseOutputs } from '../spider-controller';
 
 export class RestPoseController implements Controller {
-  private readonly restOutputs = new Float64Array(SLOT_COUNT);
+  private readonly restOutputs: Float64Array;
 
   constructor(joints: JointRanges) {
-    targetsToOutputs(joints.restAngles, joints.lowerLimits, joints.upperLimits, this.restOutputs);
+    this.restOutputs = restPoseOutputs(joints);
   }
 
   reset(): void {}

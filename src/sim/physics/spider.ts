@@ -7,6 +7,7 @@ import type { Body, World } from 'cannon-es';
 import { ACTUATED_JOINT_COUNT, type QuatOut, type SpiderSim, type Vec3Out } from '../spider-api';
 import { withMassVariant, type Morphology } from '../morphology/morphology';
 import { THESIS_MORPHOLOGY } from '../morphology/thesis';
+import { morphologyJointRanges } from '../morphology/joint-ranges';
 import { buildWorld } from './build';
 import { ContactTracker } from './contacts';
 import type { SpiderHinge } from './hinge';
@@ -109,12 +110,10 @@ class CannonSpider implements SpiderPhysics {
     this.hingeRest = Float64Array.from(morphology.joints, (j) => j.restAngle);
     this.hingeActuated = Int32Array.from(morphology.joints, (j) => j.actuatedIndex ?? -1);
     this.actuated = morphology.actuatedJoints.map((ji) => built.hinges[ji]!);
-    morphology.actuatedJoints.forEach((ji, a) => {
-      const j = morphology.joints[ji]!;
-      this.lowerLimits[a] = j.lower!;
-      this.upperLimits[a] = j.upper!;
-      this.restAngles[a] = j.restAngle;
-    });
+    const ranges = morphologyJointRanges(morphology);
+    this.lowerLimits.set(ranges.lowerLimits);
+    this.upperLimits.set(ranges.upperLimits);
+    this.restAngles.set(ranges.restAngles);
     this.targets.set(this.restAngles);
     this.contacts = new ContactTracker(morphology, built.ground, built.bodies);
   }

@@ -57,6 +57,17 @@ describe('genome file', () => {
     expect('sensors' in parseGenomeFile(formatGenomeFile(walkerFile()))).toBe(false);
   });
 
+  it("stores the controller's outputOrigin only when it is 'rest-pose', and round-trips it", () => {
+    const text = formatGenomeFile(walkerFile({ controller: { activationsPerStep: 8, recurrentState: 'flush', outputOrigin: 'rest-pose' } }));
+    const loaded = parseGenomeFile(text);
+    expect(loaded.controller.outputOrigin).toBe('rest-pose');
+    expect(formatGenomeFile(loaded)).toBe(text);
+    const midRange = formatGenomeFile(walkerFile({ controller: { activationsPerStep: 8, recurrentState: 'flush', outputOrigin: 'mid-range' } }));
+    expect(midRange).toBe(formatGenomeFile(walkerFile())); // the default leaves older files' bytes alone
+    expect(midRange).not.toContain('outputOrigin');
+    expect(problemsOf(text.replace('"rest-pose"', '"rest"')).join('\n')).toMatch(/controller\.outputOrigin/);
+  });
+
   it('rejects bad sensor settings by path', () => {
     const json = JSON.parse(formatGenomeFile(walkerFile({ sensors: { clockRate: 6 } })));
     json.sensors.clockRate = -1;

@@ -60,3 +60,26 @@ describe('NetworkController', () => {
     );
   });
 });
+
+describe('NetworkController outputOrigin', () => {
+  const data = decodeGenome(walker, THESIS_SUBSTRATE);
+  const origin = Float64Array.from({ length: 56 }, (_, i) => (i % 7) / 10 - 0.3);
+
+  it("'rest-pose' adds the given outputs to the network's; 'mid-range' (the default) does not", () => {
+    const plain = new NetworkController(data, { activationsPerStep: 8 });
+    const shifted = new NetworkController(data, { activationsPerStep: 8, outputOrigin: 'rest-pose' }, origin);
+    const a = new Float64Array(56);
+    const b = new Float64Array(56);
+    plain.act(inputsAt(3), 0.05, a);
+    shifted.act(inputsAt(3), 0.05, b);
+    for (let i = 0; i < 56; i++) expect(b[i]).toBe(a[i]! + origin[i]!);
+    const ignored = new NetworkController(data, { activationsPerStep: 8, outputOrigin: 'mid-range' }, origin);
+    ignored.act(inputsAt(3), 0.05, b);
+    expect([...b]).toEqual([...a]);
+  });
+
+  it("'rest-pose' without the rest-pose outputs is refused with a message that says where they come from", () => {
+    expect(() => new NetworkController(data, { outputOrigin: 'rest-pose' })).toThrow(/rest-pose outputs.*spider-controller/);
+    expect(() => parseNetworkControllerSettings({ outputOrigin: 'middle' })).toThrow(/outputOrigin/);
+  });
+});

@@ -4,7 +4,8 @@
  * open src/app/views/demo/index.html under `npm run dev`, or inject it as the e2e spec does.
  */
 import { SubstrateDecoder } from '../../../core/hyperneat/decode';
-import { NetworkController } from '../../../core/hyperneat/network-controller';
+import type { NetworkController } from '../../../core/hyperneat/network-controller';
+import { spiderNetworkController } from '../../../sim/spider-controller';
 import { THESIS_SUBSTRATE } from '../../../core/hyperneat/substrate';
 import { MISC_SLOTS, SLOT_COUNT, contactSlot, jointSlot } from '../../../core/layout/body-grid';
 import { attachGenomeDrop, copyText, createGenomeFilePicker, downloadText, genomeFromLocation, shareLinkHere } from '../../genome-io/browser-io';
@@ -77,7 +78,7 @@ export function mountViewsDemo(parent: HTMLElement = document.body): ViewsDemo {
     }
     const decoder = new SubstrateDecoder(r.file.substrate);
     const network = decoder.decode(r.file.genome);
-    controller = new NetworkController(network, r.file.controller);
+    controller = spiderNetworkController(network, r.file.controller);
     current = r;
     substrateView.setNetwork(network, r.file.substrate);
     cppnView.setGenome(r.file.genome);
