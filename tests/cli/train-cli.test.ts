@@ -9,6 +9,7 @@ import { Activation } from '../../src/core/cppn/activation';
 import { formatGenomeFile, makeGenomeFile } from '../../src/core/genome-io/genome-file';
 import { THESIS_WALKER_CONTROLLER_SETTINGS } from '../../src/core/hyperneat/network-controller';
 import { THESIS_SUBSTRATE } from '../../src/core/hyperneat/substrate';
+import { defaultRunSettings, type RunSettingsOverrides } from '../../src/evolution/run-settings';
 
 const ROOT = new URL('../..', import.meta.url).pathname;
 const TSX = join(ROOT, 'node_modules/.bin/tsx');
@@ -46,6 +47,8 @@ describe('train: bad arguments stop before any work', () => {
     [['--task', 'walk'], /--out FILE is required/],
     [['--task', 'walk', '--out', 'x.json', '--bogus'], /Unknown option '--bogus'/],
     [['--task', 'walk', '--out', 'x.json', '--resume', 'missing.json'], /no such file 'missing.json'/],
+    [['--task', 'walk', '--out', 'x.json', '--recipe', 'mine'], /unknown recipe 'mine'; known recipes: ours, thesis/],
+    [['--task', 'walk', '--out', 'x.json', '--recipe', 'ours', '--settings', 'a.json'], /--settings and --recipe are alternatives/],
   ])('%j', (args, message) => {
     const r = cli('train', ...args);
     expect(r.status).toBe(2);
@@ -104,6 +107,19 @@ describe('train and replay, end to end', () => {
     expect(bad.status).toBe(2);
     expect(bad.stderr).toMatch(/evaluation\.leadIn\.controller\.genomeFile: .*broken-lead\.json[\s\S]*genome: Invalid input/);
     expect(existsSync(join(dir, 'b.json'))).toBe(false);
+  });
+
+  it('--recipe ours trains on the training file\'s overrides, and cannot change a resumed run', () => {
+    const r = cli('train', '--task', 'walk', '--recipe', 'ours', '--population', '4', '--generations', '1', '--seconds', '0.2', '--seed', '3', '--workers', '0', '--out', 'r.json');
+    expect(r.stderr).toMatch(/done: 1 generations/);
+    expect(r.status).toBe(0);
+    const json = JSON.parse(readFileSync(join(ROOT, 'training/walk-rest.settings.json'), 'utf8')) as RunSettingsOverrides;
+    const checkpoint = JSON.parse(readFileSync(join(dir, 'r.checkpoint.json'), 'utf8'));
+    const expected = defaultRunSettings('walk', { ...json, seed: 3, populationSize: 4, task: { ...json.task, seconds: 0.2 } });
+    expect(checkpoint.settings).toEqual(JSON.parse(JSON.stringify(expected)));
+    const resumed = cli('train', '--resume', 'r.checkpoint.json', '--recipe', 'thesis', '--generations', '2', '--out', 'r.json');
+    expect(resumed.status).toBe(2);
+    expect(resumed.stderr).toMatch(/--recipe cannot change a resumed run/);
   });
 
   it('replay names a broken genome file and exits non-zero', () => {

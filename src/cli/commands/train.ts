@@ -14,17 +14,21 @@ import type { GenomeEvaluation, GenomeJob } from '../../evolution/evaluate-genom
 import { EvolutionRun, evolve } from '../../evolution/evolution-run';
 import { createNodeWorkerPool, defaultNodePoolSize } from '../../evolution/node-worker-endpoint';
 import { SerialEvaluator } from '../../evolution/serial-evaluator';
+import { RECIPES, isRecipe, recipeOverrides } from '../../evolution/recipes';
 import { defaultRunSettings, type RunSettings, type RunSettingsOverrides } from '../../evolution/run-settings';
 import { TASK_NAMES, type TaskName } from '../../sim/tasks/registry';
 import { intArg, numberArg, parseCommandArgs, runCommand, UsageError } from '../args';
 import { ProgressReporter, RunLogReporter, SaveReporter } from '../train-reporters';
 
 const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--population N] [--generations G]
-         [--seed S] [--workers W] [--seconds T] [--trials K] [--settings FILE] [--resume CHECKPOINT]
+         [--seed S] [--workers W] [--seconds T] [--trials K] [--settings FILE | --recipe ours|thesis]
+         [--resume CHECKPOINT]
   --generations G  total generations to evaluate (a resumed run goes on up to G)
   --workers W      worker threads (default: one per core); 0 evaluates in this thread
   --settings FILE  JSON overrides: { task, neat, controller, evaluation, spider }; a lead-in's
                    "genomeFile" may be a path (relative to FILE), read in as the run's data
+  --recipe R       named overrides instead of --settings: ours (training/walk-rest.settings.json,
+                   stand-rest-switch.settings.json) or thesis (none; also the default)
   --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)`;
 
 const OPTIONS = {
@@ -37,6 +41,7 @@ const OPTIONS = {
   seconds: { type: 'string' },
   trials: { type: 'string' },
   settings: { type: 'string' },
+  recipe: { type: 'string' },
   resume: { type: 'string' },
   'time-limit': { type: 'string' },
   help: { type: 'boolean', short: 'h' },
@@ -48,7 +53,13 @@ export function runFiles(out: string): { champion: string; checkpoint: string; l
   return { champion: out, checkpoint: `${base}.checkpoint.json`, log: `${base}.log.jsonl` };
 }
 
-function readOverrides(path: string | undefined): RunSettingsOverrides {
+/** The overrides of --settings FILE or --recipe NAME (they are alternatives), or none. */
+function readOverrides(task: TaskName, path: string | undefined, recipe: string | undefined): RunSettingsOverrides {
+  if (recipe !== undefined) {
+    if (path !== undefined) throw new UsageError('--settings and --recipe are alternatives: give one of them');
+    if (!isRecipe(recipe)) throw new UsageError(`--recipe: unknown recipe '${recipe}'; known recipes: ${RECIPES.join(', ')}`);
+    return recipeOverrides(task, recipe);
+  }
   if (path === undefined) return {};
   let json: unknown;
   try {
@@ -90,7 +101,7 @@ function prepare(values: Record<string, string | boolean | undefined>): { run: E
   const timeLimitS = numberArg('time-limit', values['time-limit'], 600, 1);
   let run: EvolutionRun;
   if (typeof values.resume === 'string') {
-    for (const flag of ['population', 'seed', 'seconds', 'trials', 'settings'] as const) {
+    for (const flag of ['population', 'seed', 'seconds', 'trials', 'settings', 'recipe'] as const) {
       if (values[flag] !== undefined) throw new UsageError(`--${flag} cannot change a resumed run (its checkpoint holds the settings)`);
     }
     if (!existsSync(values.resume)) throw new UsageError(`--resume: no such file '${values.resume}'`);
@@ -100,7 +111,7 @@ function prepare(values: Record<string, string | boolean | undefined>): { run: E
     }
   } else {
     if (task === undefined) throw new UsageError(`--task is required\n${USAGE}`);
-    const o = readOverrides(values.settings as string | undefined);
+    const o = readOverrides(task as TaskName, values.settings as string | undefined, values.recipe as string | undefined);
     const seconds = values.seconds === undefined ? undefined : numberArg('seconds', values.seconds, 0, 0.1, 3600);
     const settings: RunSettings = defaultRunSettings(task as TaskName, {
       ...o,
