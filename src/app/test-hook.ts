@@ -4,6 +4,7 @@
  * the panel uses.
  */
 import type { AppCore, AppMode, AppState, PerfState } from './app-core';
+import type { Recipe } from '../evolution/recipes';
 
 /** What the rest of the app adds to AppCore's state (evolution, drive, the selected genome). */
 export interface ExtraState {
@@ -47,8 +48,10 @@ export interface EvolutionRequest {
   seed: number;
   /** Worker count (default: the app's). */
   workers?: number;
-  /** Scored seconds per episode (short for tests). */
+  /** Scored seconds per episode (short for tests; default: the recipe's for the task). */
   seconds?: number;
+  /** 'ours' or 'thesis' (default: the form's). */
+  recipe?: Recipe;
 }
 
 /** The parts of the app beyond AppCore the hook can drive (main.ts wires them). */

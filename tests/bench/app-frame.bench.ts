@@ -77,7 +77,7 @@ async function main(): Promise<void> {
         await page.waitForFunction(() => window.__spider !== undefined, undefined, { timeout: 120_000 });
         const hardware = await page.evaluate(() => navigator.hardwareConcurrency);
         const workers = values.workers ? Number(values.workers) : Math.max(1, hardware - 1);
-        await page.evaluate((w) => window.__spider!.startEvolution({ task: 'walk', population: 12, generations: 1000, seed: 1, workers: w, seconds: 3 }), workers);
+        await page.evaluate((w) => window.__spider!.startEvolution({ task: 'walk', recipe: 'thesis', population: 12, generations: 1000, seed: 1, workers: w, seconds: 3 }), workers);
         log(`round ${round + 1}, ${quality}: waiting for the first champion replay…`);
         await page.waitForFunction(() => window.__spider!.state().evolution!.replay !== null, undefined, { timeout: 600_000, polling: 500 });
         await page.evaluate(() => window.__spider!.frames(30));

@@ -1,5 +1,6 @@
 /**
- * Evolve mode against the built site: a tiny run (population 8, 1 s episodes, one worker) advances
+ * Evolve mode against the built site: a tiny run (population 8, 1 s episodes, one worker, the
+ * form's default recipe 'ours', named explicitly so that `cli train --recipe` can match it) advances
  * generations, the plots gain points, the champion replay runs; the champion file the page offers
  * for download is byte for byte what `cli train` writes for the same settings; a reload during a
  * run offers to resume and resumes at the saved generation.
@@ -57,11 +58,11 @@ function expectNearlyEqual(a: unknown, b: unknown, rel: number, path = '$'): voi
 function cliTrain(out: string): Promise<unknown> {
   return run(
     'npx',
-    ['tsx', 'src/cli/main.ts', 'train', '--task', RUN.task, '--population', String(RUN.population), '--generations', String(RUN.generations), '--seed', String(RUN.seed), '--seconds', String(RUN.seconds), '--workers', '0', '--out', out],
+    ['tsx', 'src/cli/main.ts', 'train', '--task', RUN.task, '--recipe', RUN.recipe!, '--population', String(RUN.population), '--generations', String(RUN.generations), '--seed', String(RUN.seed), '--seconds', String(RUN.seconds), '--workers', '0', '--out', out],
     { cwd: process.cwd(), timeout: 200_000 },
   );
 }
-const RUN: EvolutionRequest = { task: 'walk', population: 8, generations: 3, seed: 7, workers: 1, seconds: 1 };
+const RUN: EvolutionRequest = { task: 'walk', recipe: 'ours', population: 8, generations: 3, seed: 7, workers: 1, seconds: 1 };
 
 /** Waits until the hook reports at least `n` finished generations. */
 async function untilGeneration(page: Page, n: number, timeout = 150_000): Promise<void> {
@@ -77,10 +78,14 @@ test('a small run advances, plots its generations, replays its champion, and giv
   const cli = cliTrain(out);
 
   await openApp(page, '/?quality=low');
+  // The form starts on our recipe and its walk episode length.
+  await expect(page.locator('#evolve-recipe')).toHaveValue('ours');
+  await expect(page.locator('#evolve-seconds')).toHaveValue('15');
   const started = await page.evaluate((r) => window.__spider!.startEvolution(r), RUN);
   expect(started.mode).toBe('evolve');
   expect(started.evolution!.status).toBe('running');
   await expect(page.locator('#evolve-panel')).toBeVisible();
+  await expect(page.locator('#evolve-recipe')).toBeDisabled();
 
   await untilGeneration(page, 2);
   const s = await state(page);

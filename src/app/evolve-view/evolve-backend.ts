@@ -6,10 +6,13 @@
 import type { GenomeData } from '../../core/neat/genome-types';
 import type { Champion, GenerationRecord } from '../../evolution/evolution-run';
 import type { Checkpoint } from '../../evolution/checkpoint';
+import type { Recipe } from '../../evolution/recipes';
 import type { RunSettings } from '../../evolution/run-settings';
 
 export interface EvolveRequest {
   task: 'stand' | 'walk';
+  /** The overrides the run starts from (src/evolution/recipes.ts); absent in autosaves made before recipes (they were 'thesis'). */
+  recipe: Recipe;
   population: number;
   /** Generations to evaluate in all. */
   generations: number;

@@ -1,13 +1,15 @@
 /**
- * The evolve view's form and buttons: task, population, generations, seed, workers, episode
- * seconds; start, pause, resume, reset; the progress bar of the generation under evaluation, a
+ * The evolve view's form and buttons: task, recipe, population, generations, seed, workers,
+ * episode seconds (the recipe's for the task until the user changes it); start, pause, resume, reset; the progress bar of the generation under evaluation, a
  * status line, the resume offer after a reload, and the replay's label and speed. Plain DOM; it
  * reports what the user asked for and shows what it is told.
  */
+import { RECIPE_LABELS, RECIPES, isRecipe, recipeSeconds, type Recipe } from '../../evolution/recipes';
 import { SPEED_MAX, SPEED_MIN } from '../sim-loop';
 
 export interface EvolveForm {
   task: 'stand' | 'walk';
+  recipe: Recipe;
   population: number;
   generations: number;
   seed: number;
@@ -31,6 +33,11 @@ export interface EvolveControls {
   /** A row where the plots go, and one for the export buttons. */
   readonly plotSlot: HTMLElement;
   readonly exportSlot: HTMLElement;
+}
+
+/** What the form shows first: a walk on our recipe, its episode length. */
+export function evolveFormDefaults(workers: number): EvolveForm {
+  return { task: 'walk', recipe: 'ours', population: 30, generations: 20, seed: 1, workers, seconds: recipeSeconds('walk', 'ours') };
 }
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8].filter((s) => s >= SPEED_MIN && s <= SPEED_MAX);
@@ -67,15 +74,30 @@ export function createEvolveControls(
   const task = document.createElement('select');
   task.id = 'evolve-task';
   for (const t of ['walk', 'stand']) task.add(new Option(t, t));
+  task.value = defaults.task;
+  const recipe = document.createElement('select');
+  recipe.id = 'evolve-recipe';
+  for (const r of RECIPES) recipe.add(new Option(RECIPE_LABELS[r], r));
+  recipe.value = defaults.recipe;
   const population = numberInput('evolve-population', defaults.population, 2, 1000);
   const generations = numberInput('evolve-generations', defaults.generations, 1, 10000);
   const seed = numberInput('evolve-seed', defaults.seed, 0, 2 ** 31);
   const workers = numberInput('evolve-workers', defaults.workers, 1, 64);
   const seconds = numberInput('evolve-seconds', defaults.seconds, 0.5, 60);
+  // The episode length follows the task and recipe until the user types one.
+  let secondsChosen = false;
+  seconds.addEventListener('input', () => (secondsChosen = true));
+  const followRecipe = (): void => {
+    const f = controls.read();
+    if (!secondsChosen) seconds.value = String(recipeSeconds(f.task, f.recipe));
+  };
+  task.addEventListener('change', followRecipe);
+  recipe.addEventListener('change', followRecipe);
   const form = document.createElement('div');
   form.className = 'form-grid';
   form.append(
     field('task', task),
+    field('recipe', recipe),
     field('population', population),
     field('generations', generations),
     field('seed', seed),
@@ -150,6 +172,7 @@ export function createEvolveControls(
     read() {
       return {
         task: task.value === 'stand' ? 'stand' : 'walk',
+        recipe: isRecipe(recipe.value) ? recipe.value : 'ours',
         population: Math.round(Number(population.value)),
         generations: Math.round(Number(generations.value)),
         seed: Math.round(Number(seed.value)),
@@ -159,6 +182,7 @@ export function createEvolveControls(
     },
     write(f) {
       if (f.task !== undefined) task.value = f.task;
+      if (f.recipe !== undefined) recipe.value = f.recipe;
       if (f.population !== undefined) population.value = String(f.population);
       if (f.generations !== undefined) generations.value = String(f.generations);
       if (f.seed !== undefined) seed.value = String(f.seed);
@@ -179,7 +203,7 @@ export function createEvolveControls(
       buttons.get('pause')!.disabled = s !== 'running';
       buttons.get('resume')!.disabled = s !== 'paused';
       buttons.get('reset')!.disabled = s === 'idle';
-      for (const el of [task, population, generations, seed, workers, seconds]) el.disabled = !idle;
+      for (const el of [task, recipe, population, generations, seed, workers, seconds]) el.disabled = !idle;
     },
     setReplayLabel(text) {
       replayLabel.textContent = text;

@@ -11,6 +11,7 @@ import { createGenomeViews } from '../genome/genome-views';
 import { parseGenomeFile } from '../../core/genome-io/genome-file';
 import { defaultBrowserPoolSize } from '../../evolution/browser-worker-endpoint';
 import type { GenerationRecord } from '../../evolution/evolution-run';
+import { recipeSeconds } from '../../evolution/recipes';
 import { createEvolutionPlots } from '../plots/evolution-plots';
 import { ChampionReplay } from '../replay/champion-replay';
 import { createSandboxSession } from '../sandbox-session';
@@ -20,7 +21,7 @@ import { RunStore } from '../storage/run-store';
 import type { SavedRun } from '../storage/saved-run';
 import type { EvolutionRequest, ExtraState } from '../test-hook';
 import type { EvolveRequest, EvolveStatus, GenerationEvent } from './evolve-backend';
-import { createEvolveControls, type EvolveButton } from './evolve-controls';
+import { createEvolveControls, evolveFormDefaults, type EvolveButton } from './evolve-controls';
 import { createEvolveExports } from './evolve-exports';
 import { RunDriver } from './run-driver';
 
@@ -69,7 +70,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
   const workersDefault = defaultBrowserPoolSize();
   const controls = createEvolveControls(
     parent,
-    { task: 'walk', population: 30, generations: 20, seed: 1, workers: workersDefault, seconds: 10 },
+    evolveFormDefaults(workersDefault),
     (b) => void action(b),
     (s) => core.setSpeed(s),
   );
@@ -183,7 +184,9 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
         case 'resume-saved': {
           if (!saved) return;
           const s = saved;
-          const request = s.settings as EvolveRequest;
+          // Autosaves from before recipes were thesis runs (the checkpoint holds the settings anyway).
+          const old = s.settings as Partial<EvolveRequest>;
+          const request = { ...old, recipe: old.recipe ?? 'thesis' } as EvolveRequest;
           saved = null;
           controls.offerResume(null);
           clear();
@@ -227,7 +230,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
       }
       if (saved && status === 'idle') {
         const req = saved.settings as Partial<EvolveRequest>;
-        controls.offerResume(saved.generation, req.task ? ` (${req.task}, population ${req.population}, seed ${req.seed})` : '');
+        controls.offerResume(saved.generation, req.task ? ` (${req.task}, ${req.recipe ?? 'thesis'} recipe, population ${req.population}, seed ${req.seed})` : '');
         deps.onResumeOffer();
       } else saved = null;
     })
@@ -252,15 +255,18 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
       views.setActivations(running ? replay!.controller.network.values : null);
       if (replay) controls.setReplayLabel(`replay: ${replay.label()} · t = ${replay.time.toFixed(1)} s`);
     },
-    start: (r) =>
-      start({
+    start: (r) => {
+      const recipe = r.recipe ?? controls.read().recipe;
+      return start({
         task: r.task,
+        recipe,
         population: r.population,
         generations: r.generations,
         seed: r.seed,
         workers: r.workers ?? workersDefault,
-        seconds: r.seconds ?? controls.read().seconds,
-      }),
+        seconds: r.seconds ?? recipeSeconds(r.task, recipe),
+      });
+    },
     action: (a) => action(a),
     state() {
       const best = history.length > 0 ? Math.max(...history.map((r) => r.best)) : null;

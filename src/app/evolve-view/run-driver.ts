@@ -5,12 +5,14 @@
  * start or restore makes a fresh one with the requested workers.
  */
 import { EvolutionSession } from '../evolve/evolution-session';
+import { recipeOverrides } from '../../evolution/recipes';
 import { defaultRunSettings, type RunSettings } from '../../evolution/run-settings';
 import type { EvolveBackend, EvolveEvents, EvolveRequest, EvolveStatus } from './evolve-backend';
 
-/** The run settings `cli train --task T --population P --seed S --seconds T` uses. */
+/** The run settings `cli train --task T --recipe R --population P --seed S --seconds T` uses. */
 export function runSettingsFor(r: EvolveRequest): RunSettings {
-  return defaultRunSettings(r.task, { seed: r.seed, populationSize: r.population, task: { seconds: r.seconds } });
+  const o = recipeOverrides(r.task, r.recipe);
+  return defaultRunSettings(r.task, { ...o, seed: r.seed, populationSize: r.population, task: { ...o.task, seconds: r.seconds } });
 }
 
 export class RunDriver implements EvolveBackend {

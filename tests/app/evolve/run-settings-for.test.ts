@@ -1,0 +1,39 @@
+// The evolve view's request → run settings: recipe 'ours' is defaultRunSettings over the training
+// file's overrides (the form's seed, population and episode length on top), 'thesis' is what the
+// view did before recipes (and `cli train` with no --settings); the form starts on 'ours'.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { evolveFormDefaults } from '../../../src/app/evolve-view/evolve-controls';
+import type { EvolveRequest } from '../../../src/app/evolve-view/evolve-backend';
+import { runSettingsFor } from '../../../src/app/evolve-view/run-driver';
+import { defaultRunSettings, type RunSettingsOverrides } from '../../../src/evolution/run-settings';
+
+const FILES = { walk: 'walk-rest.settings.json', stand: 'stand-rest-switch.settings.json' } as const;
+const overridesOf = (task: 'walk' | 'stand'): RunSettingsOverrides =>
+  JSON.parse(readFileSync(new URL(`../../../training/${FILES[task]}`, import.meta.url), 'utf8')) as RunSettingsOverrides;
+
+describe('runSettingsFor', () => {
+  for (const task of ['walk', 'stand'] as const) {
+    const request: EvolveRequest = { task, recipe: 'ours', population: 12, generations: 3, seed: 5, workers: 1, seconds: 7 };
+
+    it(`${task}, 'ours': the training file's overrides with the form's seed, population and seconds`, () => {
+      const json = overridesOf(task);
+      const got = runSettingsFor(request);
+      expect(got).toEqual(defaultRunSettings(task, { ...json, seed: 5, populationSize: 12, task: { ...json.task, seconds: 7 } }));
+      expect(got.controller.outputOrigin).toBe('rest-pose');
+      expect(got.task.seconds).toBe(7);
+      expect(got.neat.populationSize).toBe(12);
+      // At the recipe's own length, the run is the recipe's.
+      const atRecipeLength = runSettingsFor({ ...request, seconds: json.task!.seconds as number });
+      expect(atRecipeLength).toEqual(defaultRunSettings(task, { ...json, seed: 5, populationSize: 12 }));
+    });
+
+    it(`${task}, 'thesis': as before recipes`, () => {
+      expect(runSettingsFor({ ...request, recipe: 'thesis' })).toEqual(defaultRunSettings(task, { seed: 5, populationSize: 12, task: { seconds: 7 } }));
+    });
+  }
+
+  it('the form starts on our recipe, a walk, with the recipe\'s episode length', () => {
+    expect(evolveFormDefaults(3)).toEqual({ task: 'walk', recipe: 'ours', population: 30, generations: 20, seed: 1, workers: 3, seconds: 15 });
+  });
+});
