@@ -10,6 +10,9 @@
  * episode (the earlier walkers), 'penalise' multiplies by 1/(1 + Σ dt·parts/29) (Walking07),
  * 'ignore' lets it go on (Walking08). Optional hopeless checks stop a walker early. Optional
  * survival weighting (not in the thesis) × the fraction of the scored seconds survived.
+ * Optional sideways weight k (not in the thesis; 1 by default): max(max_z − k·max_|x|, 0), so that
+ * a walker whose path curves a little within the episode — and a lot over a minute — loses to a
+ * straight one.
  */
 import { z } from 'zod';
 import type { SpiderSim, Vec3Out } from '../spider-api';
@@ -36,12 +39,14 @@ export const walkSettingsSchema = z.strictObject({
    * that falls after 2 s scores less than a slower walker that stays up (not in the thesis).
    */
   survival: z.enum(['none', 'lifespan']).default('none'),
+  /** k in max(max_z − k·max_|x|, 0); absent: 1, the thesis (absent, so older run settings keep their bytes). */
+  sidewaysWeight: z.number().nonnegative().optional(),
 });
 export type WalkSettings = z.infer<typeof walkSettingsSchema>;
 
 /** The thesis's walk formula on its three ingredients. */
-export function walkFitness(maxZ: number, maxAbsX: number, vibration: number, vitalPenalty: number): number {
-  return Math.max(maxZ - maxAbsX, 0) * vibration * vitalPenalty;
+export function walkFitness(maxZ: number, maxAbsX: number, vibration: number, vitalPenalty: number, sidewaysWeight = 1): number {
+  return Math.max(maxZ - sidewaysWeight * maxAbsX, 0) * vibration * vitalPenalty;
 }
 
 const _p: Vec3Out = { x: 0, y: 0, z: 0 };
@@ -77,7 +82,7 @@ export class WalkTask implements Task {
     this.vital.reset();
   }
 
-  /** max(max_z − max_|x|, 0) so far. */
+  /** max(max_z − max_|x|, 0) so far (the hopeless checks' measure: the thesis's, whatever k). */
   distance(): number {
     return Math.max(this.maxZ - this.maxAbsX, 0);
   }
@@ -115,7 +120,8 @@ export class WalkTask implements Task {
   }
 
   fitness(): number {
-    return walkFitness(this.maxZ, this.maxAbsX, this.vibration.factor(this.elapsed), this.vitalPenalty()) * this.survivalFactor();
+    const s = this.settings;
+    return walkFitness(this.maxZ, this.maxAbsX, this.vibration.factor(this.elapsed), this.vitalPenalty(), s.sidewaysWeight ?? 1) * this.survivalFactor();
   }
 
   summary(): Record<string, number> {

@@ -41,6 +41,14 @@ describe('walk fitness', () => {
     expect(walkFitness(2, 0.6, 0.5, 1)).toBeCloseTo(0.7, 14);
   });
 
+  it('sidewaysWeight k scores max(max_z − k·max_|x|, 0); the hopeless checks keep the thesis measure', () => {
+    const { task } = run(PATH, { vitalContact: 'ignore', sidewaysWeight: 3 });
+    expect(task.fitness()).toBeCloseTo(2.0 - 3 * 0.6, 14);
+    expect(task.distance()).toBeCloseTo(1.4, 14);
+    expect(run(PATH, { vitalContact: 'ignore', sidewaysWeight: 4 }).task.fitness()).toBe(0);
+    expect(() => walkSettingsSchema.parse({ task: 'walk', sidewaysWeight: -1 })).toThrow();
+  });
+
   it('never goes below 0, and max_z starts at 0 (the spawn point)', () => {
     const { task } = run([
       [0.0, -1],
