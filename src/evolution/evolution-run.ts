@@ -64,6 +64,20 @@ export class EvolutionRun {
     return new EvolutionRun(settings, population, [...records]);
   }
 
+  /**
+   * A new training stage: the same population goes on under changed task or evaluation settings
+   * (a curriculum: e.g. longer episodes once it walks). The champion so far is forgotten, because
+   * the new fitness does not compare with the old; everything else (NEAT state, generator, log)
+   * carries on, so the stage is as reproducible as the run.
+   */
+  nextStage(overrides: { task?: Record<string, unknown>; evaluation?: Record<string, unknown> }): EvolutionRun {
+    const task = { ...this.settings.task, ...overrides.task };
+    if (task.task !== this.settings.task.task) throw new Error(`a stage cannot change the task ('${this.settings.task.task}' to '${String(task.task)}')`);
+    const settings = parseRunSettings({ ...this.settings, task, evaluation: { ...this.settings.evaluation, ...overrides.evaluation } });
+    this.population.forgetBestEver();
+    return new EvolutionRun(settings, this.population, this.records);
+  }
+
   /** The generation awaiting evaluation. */
   get generation(): number {
     return this.population.generation;

@@ -122,6 +122,29 @@ describe('train and replay, end to end', () => {
     expect(resumed.stderr).toMatch(/--recipe cannot change a resumed run/);
   });
 
+  it('--next-stage goes on from a checkpoint under new task settings, forgetting the old champion; refuses other keys', () => {
+    const r = cli('train', '--task', 'walk', '--population', '4', '--generations', '1', '--seconds', '0.2', '--seed', '5', '--workers', '0', '--out', 'n.json');
+    expect(r.status).toBe(0);
+    writeFileSync(join(dir, 'stage2.json'), JSON.stringify({ task: { seconds: 0.3, sidewaysWeight: 2 } }));
+    const staged = cli('train', '--resume', 'n.checkpoint.json', '--next-stage', 'stage2.json', '--generations', '2', '--workers', '0', '--out', 'n2.json');
+    expect(staged.stderr).toMatch(/done: 2 generations/);
+    expect(staged.status).toBe(0);
+    const checkpoint = JSON.parse(readFileSync(join(dir, 'n2.checkpoint.json'), 'utf8'));
+    expect(checkpoint.settings.task).toMatchObject({ task: 'walk', seconds: 0.3, sidewaysWeight: 2 });
+    expect(checkpoint.settings.seed).toBe(5);
+    const champion = JSON.parse(readFileSync(join(dir, 'n2.json'), 'utf8'));
+    expect(champion.provenance.generation).toBe(1); // found under the new stage, not carried over from generation 0
+    expect(champion.task).toMatchObject({ seconds: 0.3, sidewaysWeight: 2 });
+    writeFileSync(join(dir, 'stage-bad.json'), JSON.stringify({ task: { seconds: 1 }, neat: { populationSize: 9 } }));
+    const bad = cli('train', '--resume', 'n.checkpoint.json', '--next-stage', 'stage-bad.json', '--generations', '2', '--workers', '0', '--out', 'n3.json');
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toMatch(/may change only 'task' and 'evaluation', not 'neat'/);
+    writeFileSync(join(dir, 'stage-task.json'), JSON.stringify({ task: { task: 'stand' } }));
+    expect(cli('train', '--resume', 'n.checkpoint.json', '--next-stage', 'stage-task.json', '--generations', '2', '--workers', '0', '--out', 'n3.json').stderr).toMatch(/cannot change the task/);
+    expect(cli('train', '--task', 'walk', '--next-stage', 'stage2.json', '--out', 'n3.json').stderr).toMatch(/--next-stage goes with --resume/);
+    expect(existsSync(join(dir, 'n3.json'))).toBe(false);
+  });
+
   it('replay names a broken genome file and exits non-zero', () => {
     writeFileSync(join(dir, 'broken.json'), '{"format": "spider-evolution/genome", "version": 1}');
     const r = cli('replay', 'broken.json');

@@ -29,7 +29,9 @@ const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--popul
                    "genomeFile" may be a path (relative to FILE), read in as the run's data
   --recipe R       named overrides instead of --settings: ours (training/walk-rest.settings.json,
                    stand-rest-switch.settings.json) or thesis (none; also the default)
-  --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)`;
+  --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)
+  --next-stage FILE  with --resume: go on under new { task, evaluation } overrides (a curriculum
+                   stage, e.g. longer episodes); the champion so far is forgotten, the rest carries on`;
 
 const OPTIONS = {
   task: { type: 'string' },
@@ -43,6 +45,7 @@ const OPTIONS = {
   settings: { type: 'string' },
   recipe: { type: 'string' },
   resume: { type: 'string' },
+  'next-stage': { type: 'string' },
   'time-limit': { type: 'string' },
   help: { type: 'boolean', short: 'h' },
 } as const;
@@ -54,7 +57,7 @@ export function runFiles(out: string): { champion: string; checkpoint: string; l
 }
 
 /** The overrides of --settings FILE or --recipe NAME (they are alternatives), or none. */
-function readOverrides(task: TaskName, path: string | undefined, recipe: string | undefined): RunSettingsOverrides {
+function readOverrides(task: TaskName, path: string | undefined, recipe: string | undefined, flag = '--settings'): RunSettingsOverrides {
   if (recipe !== undefined) {
     if (path !== undefined) throw new UsageError('--settings and --recipe are alternatives: give one of them');
     if (!isRecipe(recipe)) throw new UsageError(`--recipe: unknown recipe '${recipe}'; known recipes: ${RECIPES.join(', ')}`);
@@ -65,23 +68,35 @@ function readOverrides(task: TaskName, path: string | undefined, recipe: string 
   try {
     json = JSON.parse(readFileSync(path, 'utf8'));
   } catch (e) {
-    throw new UsageError(`--settings ${path}: ${(e as Error).message}`);
+    throw new UsageError(`${flag} ${path}: ${(e as Error).message}`);
   }
-  if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new UsageError(`--settings ${path}: expected a JSON object`);
-  inlineLeadInGenomeFile(json as Record<string, unknown>, path);
+  if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new UsageError(`${flag} ${path}: expected a JSON object`);
+  inlineLeadInGenomeFile(json as Record<string, unknown>, path, flag);
   return json as RunSettingsOverrides;
+}
+
+/** --next-stage FILE: a resumed run under new task/evaluation overrides, all checked here. */
+function nextStage(run: EvolutionRun, path: string): EvolutionRun {
+  const o = readOverrides(run.settings.task.task as TaskName, path, undefined, '--next-stage') as Record<string, unknown>;
+  const extra = Object.keys(o).filter((k) => k !== 'task' && k !== 'evaluation');
+  if (extra.length > 0) throw new UsageError(`--next-stage ${path}: a stage may change only 'task' and 'evaluation', not ${extra.map((k) => `'${k}'`).join(', ')}`);
+  try {
+    return run.nextStage(o as { task?: Record<string, unknown>; evaluation?: Record<string, unknown> });
+  } catch (e) {
+    throw new UsageError(`--next-stage ${path}: ${(e as Error).message}`);
+  }
 }
 
 /**
  * evaluation.leadIn.controller.genomeFile given as a path is replaced by the file's content, so
  * that workers and checkpoints carry the lead-in as data (a resumed run needs no other file).
  */
-function inlineLeadInGenomeFile(o: Record<string, unknown>, settingsPath: string): void {
+function inlineLeadInGenomeFile(o: Record<string, unknown>, settingsPath: string, flag: string): void {
   const evaluation = o.evaluation as { leadIn?: { controller?: { genomeFile?: unknown } } } | undefined;
   const controller = evaluation?.leadIn?.controller;
   if (typeof controller !== 'object' || controller === null || typeof controller.genomeFile !== 'string') return;
   const file = resolve(dirname(settingsPath), controller.genomeFile);
-  const field = `--settings ${settingsPath}: evaluation.leadIn.controller.genomeFile`;
+  const field = `${flag} ${settingsPath}: evaluation.leadIn.controller.genomeFile`;
   if (!existsSync(file)) throw new UsageError(`${field}: no such file '${file}'`);
   try {
     controller.genomeFile = JSON.parse(JSON.stringify(parseGenomeFile(readFileSync(file, 'utf8'), file)));
@@ -109,7 +124,9 @@ function prepare(values: Record<string, string | boolean | undefined>): { run: E
     if (task !== undefined && run.settings.task.task !== task) {
       throw new UsageError(`--resume: the checkpoint is a '${run.settings.task.task}' run, not '${task}'`);
     }
+    if (typeof values['next-stage'] === 'string') run = nextStage(run, values['next-stage']);
   } else {
+    if (values['next-stage'] !== undefined) throw new UsageError('--next-stage goes with --resume (it continues a run)');
     if (task === undefined) throw new UsageError(`--task is required\n${USAGE}`);
     const o = readOverrides(task as TaskName, values.settings as string | undefined, values.recipe as string | undefined);
     const seconds = values.seconds === undefined ? undefined : numberArg('seconds', values.seconds, 0, 0.1, 3600);

@@ -106,6 +106,14 @@ export class Population {
     return this._bestEver;
   }
 
+  /**
+   * Forgets the fittest genome so far: for a run that goes on under a new fitness (a training
+   * stage with a longer episode), whose scores do not compare with the old ones.
+   */
+  forgetBestEver(): void {
+    this._bestEver = null;
+  }
+
   /** Whether the current generation has been told its fitness. */
   get evaluated(): boolean {
     return this.fitness !== null;
