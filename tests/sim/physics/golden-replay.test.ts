@@ -1,6 +1,7 @@
 /**
- * Golden replay: the committed walk-s1 champion (training/runs/walk-s1.json), re-evaluated exactly
- * as the trainer scored it, must reproduce the run log's best fitness to the last bit. The
+ * Golden replay: committed champions (training/runs/walk-s1.json, a thesis-origin walker, and
+ * stand-r1.json, the bundled rest-pose-origin stander with a lead-in), re-evaluated exactly as the
+ * trainer scored them, must reproduce their run log's best fitness to the last bit. The
  * committed checkpoints resume exactly only while physics and maths are unchanged; this test is
  * the tripwire for that. The genome file lacks the run's `evaluation` and `spider` settings, so
  * they come from the run's checkpoint (which the file is checked against); the episode seed is
@@ -14,18 +15,19 @@ import { evaluateGenomeWith, prepareEvaluation } from '../../../src/evolution/ev
 import type { GenerationRecord } from '../../../src/evolution/evolution-run';
 
 const RUNS = new URL('../../../training/runs/', import.meta.url);
-const CHANGED =
-  'physics or maths changed: the walk-s1 champion no longer scores what the trainer logged, ' +
+const changed = (run: string) =>
+  `physics or maths changed: the ${run} champion no longer scores what the trainer logged, ` +
   'so the committed checkpoints in training/runs/ no longer resume exactly';
 
 function readRunFile(name: string): string {
   return readFileSync(new URL(name, RUNS), 'utf8');
 }
 
-describe('golden replay of the committed walk-s1 champion', () => {
-  const champion = parseGenomeFile(readRunFile('walk-s1.json'), 'walk-s1.json');
-  const run = restoreCheckpoint(readRunFile('walk-s1.checkpoint.json'), 'walk-s1.checkpoint.json');
-  const log = readRunFile('walk-s1.log.jsonl')
+describe.each(['walk-s1', 'stand-r1'])('golden replay of the committed %s champion', (name) => {
+  const CHANGED = changed(name);
+  const champion = parseGenomeFile(readRunFile(`${name}.json`), `${name}.json`);
+  const run = restoreCheckpoint(readRunFile(`${name}.checkpoint.json`), `${name}.checkpoint.json`);
+  const log = readRunFile(`${name}.log.jsonl`)
     .split('\n')
     .filter((line) => line.trim() !== '')
     .map((line) => JSON.parse(line) as GenerationRecord);

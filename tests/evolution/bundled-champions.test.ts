@@ -1,0 +1,38 @@
+/**
+ * The champions the app ships (public/genomes/*.json) are what the training runs in
+ * training/runs/ produced, byte for byte, and meet issue 4's bars when replayed alone for 60 s
+ * (the same figures `cli replay FILE --seconds 60 --json` prints).
+ */
+import { existsSync, readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { parseGenomeFile, type GenomeFile } from '../../src/core/genome-io/genome-file';
+import { replayGenome } from '../../src/evolution/replay';
+import type { EpisodeSummary } from '../../src/sim/episode/summary';
+
+const ROOT = new URL('../../', import.meta.url);
+const read = (path: string): string => readFileSync(new URL(path, ROOT), 'utf8');
+
+function replay60(file: GenomeFile): EpisodeSummary {
+  const r = replayGenome({ genome: file.genome, substrate: file.substrate, controller: file.controller, sensors: file.sensors, task: file.task as Record<string, unknown>, seed: file.seed }, 60);
+  expect(r.end).toBe('completed');
+  return r.summary;
+}
+
+describe('bundled champions', () => {
+  it('stand.json is the stand-r1 run champion and stands 60 s: no vital contact, sternum within 0.5 of its start', () => {
+    const text = read('public/genomes/stand.json');
+    expect(text).toBe(read('training/runs/stand-r1.json'));
+    const s = replay60(parseGenomeFile(text, 'stand.json'));
+    expect(s.vital_contact_s).toBe(0);
+    expect(s.fell).toBe(false);
+    expect(s.drift).toBeLessThanOrEqual(0.5);
+  });
+
+  it.runIf(existsSync(new URL('public/genomes/walk.json', ROOT)))('walk.json walks: ≥ 7 units in 15 s, ≥ 3× that at 60 s, no vital contact, sideways ≤ a fifth', () => {
+    const s = replay60(parseGenomeFile(read('public/genomes/walk.json'), 'walk.json'));
+    expect(s.distance_z_at_15s).toBeGreaterThanOrEqual(7);
+    expect(s.distance_z).toBeGreaterThanOrEqual(3 * s.distance_z_at_15s!);
+    expect(s.vital_contact_s).toBe(0);
+    expect(s.max_abs_x).toBeLessThanOrEqual(s.distance_z / 5);
+  });
+});
