@@ -3,7 +3,7 @@
  * training/runs/ produced, byte for byte, and meet issue 4's bars when replayed alone for 60 s
  * (the same figures `cli replay FILE --seconds 60 --json` prints).
  */
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseGenomeFile, type GenomeFile } from '../../src/core/genome-io/genome-file';
 import { replayGenome } from '../../src/evolution/replay';
@@ -28,8 +28,10 @@ describe('bundled champions', () => {
     expect(s.drift).toBeLessThanOrEqual(0.5);
   });
 
-  it.runIf(existsSync(new URL('public/genomes/walk.json', ROOT)))('walk.json walks: ≥ 7 units in 15 s, ≥ 3× that at 60 s, no vital contact, sideways ≤ a fifth', () => {
-    const s = replay60(parseGenomeFile(read('public/genomes/walk.json'), 'walk.json'));
+  it('walk.json is the walk-r8 run champion and walks: ≥ 7 units in 15 s, ≥ 3× that at 60 s, no vital contact, sideways ≤ a fifth', () => {
+    const text = read('public/genomes/walk.json');
+    expect(text).toBe(read('training/runs/walk-r8.json'));
+    const s = replay60(parseGenomeFile(text, 'walk.json'));
     expect(s.distance_z_at_15s).toBeGreaterThanOrEqual(7);
     expect(s.distance_z).toBeGreaterThanOrEqual(3 * s.distance_z_at_15s!);
     expect(s.vital_contact_s).toBe(0);

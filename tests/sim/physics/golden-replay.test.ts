@@ -1,6 +1,7 @@
 /**
  * Golden replay: committed champions (training/runs/walk-s1.json, a thesis-origin walker, and
- * stand-r1.json, the bundled rest-pose-origin stander with a lead-in), re-evaluated exactly as the
+ * stand-r1.json and walk-r8.json, the bundled rest-pose-origin stander and walker, scored after
+ * lead-ins; walk-r8 in a later curriculum stage than its run began with), re-evaluated exactly as the
  * trainer scored them, must reproduce their run log's best fitness to the last bit. The
  * committed checkpoints resume exactly only while physics and maths are unchanged; this test is
  * the tripwire for that. The genome file lacks the run's `evaluation` and `spider` settings, so
@@ -23,7 +24,7 @@ function readRunFile(name: string): string {
   return readFileSync(new URL(name, RUNS), 'utf8');
 }
 
-describe.each(['walk-s1', 'stand-r1'])('golden replay of the committed %s champion', (name) => {
+describe.each(['walk-s1', 'stand-r1', 'walk-r8'])('golden replay of the committed %s champion', (name) => {
   const CHANGED = changed(name);
   const champion = parseGenomeFile(readRunFile(`${name}.json`), `${name}.json`);
   const run = restoreCheckpoint(readRunFile(`${name}.checkpoint.json`), `${name}.checkpoint.json`);
