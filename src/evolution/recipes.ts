@@ -1,7 +1,9 @@
 /**
- * Named recipes: the run-settings overrides a run starts from. 'ours' is what evolved the bundled
- * champions — the very files `cli train --settings` reads (training/walk-rest.settings.json,
- * training/stand-rest-switch.settings.json), imported here so that they are the one source;
+ * Named recipes: the run-settings overrides a run starts from. 'ours' is the bundled stander's
+ * recipe and, for walking, the quick 15-s one (the bundled walker went on through curriculum
+ * stages: training/README.md) — the very files `cli train --settings` reads
+ * (training/walk-rest.settings.json, training/stand-rest-switch.settings.json), imported here so
+ * that they are the one source;
  * 'thesis' is the published setup (defaultRunSettings with no overrides). DOM-free: the app's
  * evolve view and the CLI both use it.
  */
@@ -14,7 +16,7 @@ export const RECIPES = ['ours', 'thesis'] as const;
 export type Recipe = (typeof RECIPES)[number];
 
 export const RECIPE_LABELS: Readonly<Record<Recipe, string>> = {
-  ours: "ours (the bundled champions' recipe)",
+  ours: 'ours (rest-pose origin: walks in ~20 generations)',
   thesis: 'thesis (as published)',
 };
 
