@@ -44,6 +44,13 @@ export function outputsToTargets(
   return nanCount;
 }
 
+/** The 56 outputs that map to the rest pose (non-joint slots 0). */
+export function restPoseOutputs(joints: JointRanges): Float64Array {
+  const out = new Float64Array(SLOT_COUNT);
+  targetsToOutputs(joints.restAngles, joints.lowerLimits, joints.upperLimits, out);
+  return out;
+}
+
 /**
  * The inverse direction for a whole pose: writes the outputs (joint slots; other slots 0) that
  * map to the given 40 target angles. Angles outside a joint's range give ±1.

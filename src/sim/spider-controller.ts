@@ -4,23 +4,15 @@
  * controller with outputOrigin 'rest-pose' adds to its network's outputs. Joint ranges and rest
  * angles are the morphology's (no mass variant changes them), so the vector is computed once.
  */
-import { SLOT_COUNT } from '../core/layout/body-grid';
 import type { SubstrateDecoder } from '../core/hyperneat/decode';
 import { NetworkController, controllerFromGenome, type NetworkControllerSettings } from '../core/hyperneat/network-controller';
 import type { Substrate } from '../core/hyperneat/substrate';
 import type { GenomeData } from '../core/neat/genome-types';
 import type { NetworkData } from '../core/network/network-data';
 import type { RecurrentNetwork } from '../core/network/recurrent-network';
-import { targetsToOutputs, type JointRanges } from './actuators';
+import { restPoseOutputs } from './actuators';
 import { morphologyJointRanges } from './morphology/joint-ranges';
 import { THESIS_MORPHOLOGY } from './morphology/thesis';
-
-/** The 56 outputs that map to the rest pose (non-joint slots 0). */
-export function restPoseOutputs(joints: JointRanges): Float64Array {
-  const out = new Float64Array(SLOT_COUNT);
-  targetsToOutputs(joints.restAngles, joints.lowerLimits, joints.upperLimits, out);
-  return out;
-}
 
 const THESIS_REST_OUTPUTS = restPoseOutputs(morphologyJointRanges(THESIS_MORPHOLOGY));
 

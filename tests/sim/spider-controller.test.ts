@@ -9,7 +9,8 @@ import { runEpisode } from '../../src/sim/episode';
 import { RestPoseController } from '../../src/sim/gaits/rest-pose';
 import { morphologyJointRanges } from '../../src/sim/morphology/joint-ranges';
 import { THESIS_MORPHOLOGY } from '../../src/sim/morphology/thesis';
-import { restPoseOutputs, spiderControllerFromGenome } from '../../src/sim/spider-controller';
+import { restPoseOutputs } from '../../src/sim/actuators';
+import { spiderControllerFromGenome } from '../../src/sim/spider-controller';
 
 const walker = parseMultineatGenome(readFileSync(new URL('../fixtures/thesis/WalkingChampion.genome', import.meta.url), 'utf8'));
 /** The walker's CPPN with every weight and bias zeroed: it paints no substrate link at all. */

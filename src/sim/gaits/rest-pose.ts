@@ -3,8 +3,7 @@
  * inputs. The simplest thing that stands, and the baseline the stand task is measured against.
  */
 import type { Controller } from '../../core/controller';
-import type { JointRanges } from '../actuators';
-import { restPoseOutputs } from '../spider-controller';
+import { restPoseOutputs, type JointRanges } from '../actuators';
 
 export class RestPoseController implements Controller {
   private readonly restOutputs: Float64Array;

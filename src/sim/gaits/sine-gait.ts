@@ -10,8 +10,8 @@
  * leg phases alternate two groups of four legs (L1, R2, L3, R4 against R1, L2, R3, L4).
  */
 import type { Controller } from '../../core/controller';
-import { LEG_COUNT, SEGMENT_COUNT, SLOT_COUNT, jointSlot } from '../../core/layout/body-grid';
-import { targetsToOutputs, type JointRanges } from '../actuators';
+import { LEG_COUNT, SEGMENT_COUNT, jointSlot } from '../../core/layout/body-grid';
+import { restPoseOutputs, type JointRanges } from '../actuators';
 import { detSin } from '../../core/math/det-math';
 
 type PerSegment = readonly [number, number, number, number, number];
@@ -65,13 +65,13 @@ export function sineGaitProblems(p: SineGaitParams): string[] {
 
 export class SineGaitController implements Controller {
   readonly params: SineGaitParams;
-  private readonly restOutputs = new Float64Array(SLOT_COUNT);
+  private readonly restOutputs: Float64Array;
 
   constructor(joints: JointRanges, params: SineGaitParams = DEFAULT_SINE_GAIT) {
     const problems = sineGaitProblems(params);
     if (problems.length > 0) throw new Error(`invalid sine gait:\n  ${problems.join('\n  ')}`);
     this.params = params;
-    targetsToOutputs(joints.restAngles, joints.lowerLimits, joints.upperLimits, this.restOutputs);
+    this.restOutputs = restPoseOutputs(joints);
   }
 
   reset(): void {}
