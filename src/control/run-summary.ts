@@ -1,6 +1,6 @@
 /** What both experiments report about a switching run: its switches, falls and interlocks. */
 import { findFalls, vitalSteps } from './falls';
-import { interlockLabel } from './interlock';
+import { interlockLabel } from '../sim/interlock';
 import type { Role, RunPhase, SwitchingRun } from './switching-run';
 
 export interface SwitchRecord {

@@ -10,7 +10,7 @@ import { LEG_COUNT } from '../core/layout/body-grid';
 import { Episode, type EpisodeEnd, type EpisodeOptions } from '../sim/episode';
 import { resolveSpiderOptions } from '../sim/physics/options';
 import type { Vec3Out } from '../sim/spider-api';
-import { InterlockDetector } from './interlock';
+import { InterlockDetector } from '../sim/interlock';
 import { attachSwitcher, type ControllerSpec } from './episode-switcher';
 import type { ControllerSwitcher, SwitcherSettings } from './switcher';
 

@@ -10,11 +10,11 @@ import { spiderNetworkController } from '../sim/spider-controller';
 import { connectionCount } from '../core/network/network-data';
 import type { GenomeData } from '../core/neat/genome-types';
 import { evaluationSeed } from '../core/rng/rng';
-import { runEpisode, type EpisodeEnd, type EpisodeSummary, type LeadInOptions } from '../sim/episode';
+import { SELF, runEpisode, type EpisodeEnd, type EpisodeSummary, type LeadIn, type LeadInOptions } from '../sim/episode';
 import { RestPoseController } from '../sim/gaits/rest-pose';
 import { SineGaitController } from '../sim/gaits/sine-gait';
 import { createTask } from '../sim/tasks/registry';
-import { parseRunSettings, type LeadInSettings, type RunSettings } from './run-settings';
+import { parseRunSettings, type LeadInSegmentSettings, type LeadInSettings, type RunSettings } from './run-settings';
 
 export interface GenomeJob {
   /** The genome's id (results are keyed by it). */
@@ -44,7 +44,7 @@ export interface PreparedEvaluation {
   settings: RunSettings;
   decoder: SubstrateDecoder;
   /** The lead-in as the episode takes it; a genome file's network is decoded here, once. */
-  leadIn: LeadInOptions | null;
+  leadIn: LeadIn | null;
   /** The task's worst fitness, which a trial with a non-finite fitness counts as. */
   worstFitness: number;
 }
@@ -59,9 +59,14 @@ export function prepareEvaluation(settings: RunSettings): PreparedEvaluation {
   };
 }
 
-function leadInOptions(lead: LeadInSettings): LeadInOptions {
+function leadInOptions(lead: LeadInSettings): LeadIn {
+  return Array.isArray(lead) ? lead.map(leadInSegment) : leadInSegment(lead as LeadInSegmentSettings);
+}
+
+function leadInSegment(lead: LeadInSegmentSettings): LeadInOptions {
   const seconds = { min: lead.minSeconds, max: lead.maxSeconds };
   const c = lead.controller;
+  if (c === 'self') return { controller: SELF, seconds };
   if (c === 'sine-gait') return { controller: (joints) => new SineGaitController(joints), seconds };
   if (c === 'rest-pose') return { controller: (joints) => new RestPoseController(joints), seconds };
   // One controller serves every episode: the episode resets it when its lead-in begins.

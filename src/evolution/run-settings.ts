@@ -18,9 +18,12 @@ import { parseTaskSettings, type TaskName, type TaskSettings } from '../sim/task
 
 export const RUN_SETTINGS_VERSION = 1;
 
-/** Who drives during a lead-in: a scripted controller, or an evolved one from its genome file. */
-export type LeadInControllerSetting = 'sine-gait' | 'rest-pose' | { genomeFile: GenomeFile };
-export const SCRIPTED_LEAD_INS = ['sine-gait', 'rest-pose'] as const;
+/**
+ * Who drives during a lead-in segment: a scripted controller, the candidate itself ('self'), or
+ * an evolved controller from its genome file.
+ */
+export type LeadInControllerSetting = 'sine-gait' | 'rest-pose' | 'self' | { genomeFile: GenomeFile };
+export const SCRIPTED_LEAD_INS = ['sine-gait', 'rest-pose', 'self'] as const;
 
 /** Validates a lead-in controller: a scripted name, or { genomeFile } holding a whole genome file. */
 const leadInControllerSchema = z.unknown().transform((v, ctx): LeadInControllerSetting => {
@@ -43,7 +46,7 @@ const leadInControllerSchema = z.unknown().transform((v, ctx): LeadInControllerS
   }
 });
 
-const leadInSchema = z
+const leadInSegmentSchema = z
   .strictObject({
     controller: leadInControllerSchema,
     /** The lead-in's length in each trial is drawn uniformly from [minSeconds, maxSeconds] (seeded). */
@@ -58,7 +61,18 @@ const leadInSchema = z
     // Also when another field failed, so that every problem is named at once.
     { when: () => true },
   );
-export type LeadInSettings = z.output<typeof leadInSchema>;
+export type LeadInSegmentSettings = z.output<typeof leadInSegmentSchema>;
+
+/** One segment, or a sequence of up to four driven one after another (each drawn on its own stream). */
+const leadInSequenceSchema = z.array(leadInSegmentSchema).min(1).max(4);
+export type LeadInSettings = LeadInSegmentSettings | LeadInSegmentSettings[];
+// Dispatched by shape rather than a z.union, so that each problem keeps its own message and path.
+const leadInSchema = z.unknown().transform((v, ctx): LeadInSettings => {
+  const r = Array.isArray(v) ? leadInSequenceSchema.safeParse(v) : leadInSegmentSchema.safeParse(v);
+  if (r.success) return r.data;
+  for (const issue of r.error.issues) ctx.addIssue({ code: 'custom', message: issue.message, path: issue.path as (string | number)[] });
+  return z.NEVER;
+});
 
 const evaluationSchema = z.strictObject({
   /** Episodes per genome, each with its own seed; their fitness is aggregated. */
@@ -68,8 +82,8 @@ const evaluationSchema = z.strictObject({
   /** Varied start poses (after the preparation): each joint offset by up to ±jointAngle rad. */
   perturbation: z.strictObject({ jointAngle: z.number().min(0).max(3), seconds: z.number().min(0).max(10) }).nullable().default(null),
   /**
-   * Switch robustness: before each trial's scored phase another controller drives the spider
-   * (after the perturbation, if any), and the candidate is scored from the state it leaves.
+   * Switch robustness: before each trial's scored phase other controllers drive the spider
+   * (after the perturbation, if any), and the candidate is scored from the state they leave.
    */
   leadIn: leadInSchema.nullable().default(null),
 });

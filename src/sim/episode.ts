@@ -14,7 +14,7 @@
 import { LEG_COUNT, SLOT_COUNT } from '../core/layout/body-grid';
 import type { Controller } from '../core/controller';
 import { outputsToTargets } from './actuators';
-import { leadInController, leadInSteps } from './episode/lead-in';
+import { buildLeadIn, type LeadInSegment } from './episode/lead-in';
 import { drawPerturbation } from './episode/perturbation';
 import { SummaryTracker } from './episode/summary';
 import { TraceRecorder, type TraceRow } from './episode/trace';
@@ -26,7 +26,8 @@ import type { Task, TaskStepInfo } from './tasks/task';
 
 import { isVitalBodyName, type EpisodeEnd, type EpisodeOptions, type EpisodePhase, type EpisodeResult, type EpisodeSpider } from './episode/types';
 
-export type { LeadInOptions } from './episode/lead-in';
+export type { LeadIn, LeadInOptions } from './episode/lead-in';
+export { SELF } from './episode/lead-in';
 export type { EpisodeSummary } from './episode/summary';
 export type { EpisodeTrace } from './episode/trace';
 export type { EpisodeEnd, EpisodeOptions, EpisodePhase, EpisodeResult, EpisodeSpider } from './episode/types';
@@ -61,9 +62,13 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   private readonly perturbSteps: number;
   private readonly scoredSteps: number;
   private readonly sensorSettings: SensorSettings;
-  private readonly leadIn: Controller | null;
+  private readonly leadIn: readonly LeadInSegment[];
+  /** Each segment's sensor settings, resolved once. */
+  private readonly leadInSensors: readonly SensorSettings[];
   private readonly leadInStepCount: number;
-  private readonly leadInSensors: SensorSettings;
+  /** The lead-in segment driving now, and the lead-in step at which the next one begins. */
+  private segment = -1;
+  private segmentEnd = 0;
   private readonly ignoreTaskStop: boolean;
   /** Bound to this episode, so that Episode<S> stays covariant in S (assignable to Episode). */
   private readonly earlyStop: (() => string | null) | null;
@@ -115,9 +120,9 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     this.perturbTargets = pert ? drawPerturbation(this.seed, this.spider, pert.jointAngle) : null;
 
     const lead = options.leadIn ?? null;
-    this.leadInStepCount = lead ? leadInSteps(lead.seconds, seed, this.dt) : 0;
-    this.leadIn = lead ? leadInController(lead, this.spider) : null;
-    this.leadInSensors = lead?.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...lead.sensors } : this.sensorSettings;
+    this.leadIn = lead ? buildLeadIn(lead, seed, this.dt, this.spider) : [];
+    this.leadInSensors = this.leadIn.map((g) => (g.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...g.sensors } : this.sensorSettings));
+    this.leadInStepCount = this.leadIn.reduce((n, g) => n + g.steps, 0);
 
     const names = this.spider.bodyNames;
     this.vitalBody = Uint8Array.from(names, (n) => (isVitalBodyName(n) ? 1 : 0));
@@ -171,7 +176,10 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     if (this.phaseNow === 'done') return false;
     if (this.phaseNow === 'scored') return this.scoredStep();
     if (this.phaseNow === 'lead-in') {
-      if (!this.drive(this.leadIn!, this.phaseSteps * this.dt, this.leadInSensors, 'lead-in: ')) return false;
+      if (this.phaseSteps === this.segmentEnd && !this.enterNextSegment()) return false;
+      const i = this.segment;
+      const where = this.leadIn.length === 1 ? 'lead-in: ' : `lead-in ${i + 1}: `;
+      if (!this.drive(this.leadIn[i]!.controller ?? this.controllerRef, this.phaseSteps * this.dt, this.leadInSensors[i]!, where)) return false;
     } else {
       if (this.phaseNow === 'perturbation') this.spider.setTargets(this.perturbTargets!);
       this.spider.stepControl();
@@ -222,11 +230,8 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     }
     if (this.phaseNow === 'perturbation' && this.leadInStepCount > 0) {
       this.phaseNow = 'lead-in';
-      try {
-        this.leadIn!.reset();
-      } catch (e) {
-        this.finish('controller-error', `lead-in: reset: ${errorMessage(e)}`);
-      }
+      this.segment = -1;
+      this.segmentEnd = 0;
       return;
     }
     this.phaseNow = 'scored';
@@ -240,6 +245,21 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     } catch (e) {
       this.finish('controller-error', `reset: ${errorMessage(e)}`);
     }
+  }
+
+  /** Moves to the next non-empty lead-in segment and resets its controller; false if that threw. */
+  private enterNextSegment(): boolean {
+    do this.segmentEnd += this.leadIn[++this.segment]!.steps;
+    while (this.leadIn[this.segment]!.steps === 0);
+    const g = this.leadIn[this.segment]!;
+    try {
+      (g.controller ?? this.controllerRef).reset();
+    } catch (e) {
+      const where = this.leadIn.length === 1 ? 'lead-in' : `lead-in ${this.segment + 1}`;
+      this.finish('controller-error', `${where}: reset: ${errorMessage(e)}`);
+      return false;
+    }
+    return true;
   }
 
   /**

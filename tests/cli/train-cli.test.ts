@@ -109,6 +109,21 @@ describe('train and replay, end to end', () => {
     expect(existsSync(join(dir, 'b.json'))).toBe(false);
   });
 
+  it('inlines every genome file path of a lead-in sequence, naming a bad one by its index', () => {
+    writeFileSync(join(dir, 'lead-walker.json'), leadInGenomeFileText());
+    const seq = (file: string) => ({ evaluation: { leadIn: [{ controller: 'self', minSeconds: 0.1, maxSeconds: 0.2 }, { controller: { genomeFile: file }, minSeconds: 0.1, maxSeconds: 0.2 }] } });
+    writeFileSync(join(dir, 'seq.settings.json'), JSON.stringify(seq('lead-walker.json')));
+    const r = cli('train', '--task', 'walk', '--population', '4', '--generations', '1', '--seconds', '0.2', '--workers', '0', '--settings', 'seq.settings.json', '--out', 'q.json');
+    expect(r.status).toBe(0);
+    const lead = JSON.parse(readFileSync(join(dir, 'q.checkpoint.json'), 'utf8')).settings.evaluation.leadIn;
+    expect(lead[0].controller).toBe('self');
+    expect(lead[1].controller.genomeFile.format).toBe('spider-evolution/genome');
+    writeFileSync(join(dir, 'seq-bad.settings.json'), JSON.stringify(seq('missing.json')));
+    const bad = cli('train', '--task', 'walk', '--population', '4', '--generations', '1', '--workers', '0', '--settings', 'seq-bad.settings.json', '--out', 'qb.json');
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toMatch(/evaluation\.leadIn\.1\.controller\.genomeFile: no such file/);
+  });
+
   it('--recipe ours trains on the training file\'s overrides, and cannot change a resumed run', () => {
     const r = cli('train', '--task', 'walk', '--recipe', 'ours', '--population', '4', '--generations', '1', '--seconds', '0.2', '--seed', '3', '--workers', '0', '--out', 'r.json');
     expect(r.stderr).toMatch(/done: 1 generations/);

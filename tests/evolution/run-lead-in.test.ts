@@ -11,6 +11,7 @@ import { evaluateGenomeWith, prepareEvaluation, type GenomeEvaluation, type Geno
 import { createNodeWorkerPool } from '../../src/evolution/node-worker-endpoint';
 import { defaultRunSettings, parseRunSettings, type RunSettings } from '../../src/evolution/run-settings';
 import { SerialEvaluator } from '../../src/evolution/serial-evaluator';
+import type { LeadInOptions } from '../../src/sim/episode';
 
 /** A CPPN expressing every link with one weight (bias → link output 1, bias → weight output w). */
 function uniformCppn(id: number, w: number): GenomeData {
@@ -57,7 +58,7 @@ describe('run settings: evaluation.leadIn', () => {
   it('names every bad field at once', () => {
     const bad = (leadIn: unknown) => () => settingsWith(leadIn);
     expect(bad({ controller: 'walker', minSeconds: -1, maxSeconds: 2, extra: 1 })).toThrow(
-      /evaluation\.leadIn\.controller: expected 'sine-gait', 'rest-pose' or \{ genomeFile[\s\S]*evaluation\.leadIn\.minSeconds[\s\S]*evaluation\.leadIn: Unrecognized key: "extra"/,
+      /evaluation\.leadIn\.controller: expected 'sine-gait', 'rest-pose', 'self' or \{ genomeFile[\s\S]*evaluation\.leadIn\.minSeconds[\s\S]*evaluation\.leadIn: Unrecognized key: "extra"/,
     );
     expect(bad({ controller: 'rest-pose', minSeconds: 3, maxSeconds: 1 })).toThrow(/evaluation\.leadIn\.maxSeconds: must be ≥ minSeconds \(3\), got 1/);
     expect(bad({ controller: 'rest-pose' })).toThrow(/evaluation\.leadIn\.minSeconds[\s\S]*evaluation\.leadIn\.maxSeconds/);
@@ -66,6 +67,16 @@ describe('run settings: evaluation.leadIn', () => {
       /evaluation\.leadIn\.controller\.genomeFile\.controller\.activationsPerStep[\s\S]*evaluation\.leadIn\.controller\.genomeFile\.provenance[\s\S]*evaluation\.leadIn\.maxSeconds/,
     );
     expect(bad({ controller: { genomeFile: walkerFile, label: 'x' }, ...LEAD })).toThrow(/evaluation\.leadIn\.controller: expected/);
+  });
+
+  it('takes a sequence of up to four segments, each checked by its index, and the candidate itself', () => {
+    const seq = [{ controller: 'self', ...LEAD }, { controller: { genomeFile: walkerFile }, ...LEAD }];
+    const s = settingsWith(JSON.parse(JSON.stringify(seq)));
+    expect(s.evaluation.leadIn).toEqual(seq);
+    expect(parseRunSettings(JSON.parse(JSON.stringify(s)))).toEqual(s);
+    expect(() => settingsWith([{ controller: 'self', ...LEAD }, { controller: 'rest-pose', minSeconds: 2, maxSeconds: 1 }])).toThrow(/evaluation\.leadIn\.1\.maxSeconds: must be ≥ minSeconds \(2\)/);
+    expect(() => settingsWith([])).toThrow(/evaluation\.leadIn: .*(>=|at least) ?1/i);
+    expect(() => settingsWith(Array(5).fill({ controller: 'self', ...LEAD }))).toThrow(/evaluation\.leadIn: .*(<=|at most) ?4/i);
   });
 });
 
@@ -87,13 +98,24 @@ describe('evaluate-genome with a lead-in', () => {
 
   it('decodes a genome-file lead-in once per prepared evaluation, with its own sensors', () => {
     const prep = prepareEvaluation(settingsWith({ controller: { genomeFile: walkerFile }, ...LEAD }));
-    expect(prep.leadIn!.controller).toBeInstanceOf(NetworkController);
-    expect(prep.leadIn!.sensors).toEqual({ clockRate: 6 });
+    const lead = prep.leadIn as LeadInOptions;
+    expect(lead.controller).toBeInstanceOf(NetworkController);
+    expect(lead.sensors).toEqual({ clockRate: 6 });
     const r1 = evaluateGenomeWith(prep, jobs[1]!);
     expect(evaluateGenomeWith(prep, jobs[1]!)).toEqual(r1); // the shared lead-in controller is reset
     const otherClock = makeGenomeFile({ ...walkerFile, sensors: { clockRate: 12 } });
     const r2 = evaluateGenomeWith(prepareEvaluation(settingsWith({ controller: { genomeFile: otherClock }, ...LEAD })), jobs[1]!);
     expect(r2.trials.map((t) => t.summary)).not.toEqual(r1.trials.map((t) => t.summary));
+  });
+
+  it("scores a walker after its own walk and another controller's stand ('self' then a genome file)", () => {
+    const seq = [{ controller: 'self', ...LEAD }, { controller: { genomeFile: walkerFile }, ...LEAD }];
+    const prep = prepareEvaluation(settingsWith(JSON.parse(JSON.stringify(seq)), 2));
+    const r = evaluateGenomeWith(prep, jobs[2]!);
+    expect(evaluateGenomeWith(prep, jobs[2]!)).toEqual(r);
+    expect(r.trials.every((t) => t.leadInSeconds >= 2 * LEAD.minSeconds - 1e-9 && t.leadInSeconds <= 2 * LEAD.maxSeconds + 1e-9)).toBe(true);
+    const second = evaluateGenomeWith(prepareEvaluation(settingsWith(JSON.parse(JSON.stringify(seq.slice(1))), 2)), jobs[2]!);
+    expect(r.trials.map((t) => t.summary)).not.toEqual(second.trials.map((t) => t.summary));
   });
 
   it('gives the same results serially and in worker threads', async () => {

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import type { Controller } from '../../src/core/controller';
 import { MISC_SLOTS } from '../../src/core/layout/body-grid';
 import type { JointRanges } from '../../src/sim/actuators';
-import { Episode, runEpisode, type EpisodeOptions, type EpisodePhase } from '../../src/sim/episode';
+import { Episode, SELF, runEpisode, type EpisodeOptions, type EpisodePhase } from '../../src/sim/episode';
 import { leadInSteps } from '../../src/sim/episode/lead-in';
 import { FakeSpider } from './tasks/fake-spider';
 
@@ -140,5 +140,80 @@ describe('lead-in', () => {
       /leadIn\.seconds\.min[\s\S]*leadIn\.seconds\.max/,
     );
     expect(() => leadInSteps({ min: 3, max: 1 }, 0, 1 / 60)).toThrow(/leadIn\.seconds: min 3 is above max 1/);
+  });
+
+  it('drives a sequence of segments in order, the clock running on, each controller reset as its segment begins', () => {
+    const { spider, options } = fake();
+    const first = new Recorder(-0.25);
+    const second = new Recorder(0.25);
+    const cand = new Recorder(0.5);
+    const r = runEpisode(cand, SHORT, 3, {
+      ...options,
+      leadIn: [
+        { controller: first, seconds: 0.1 },
+        { controller: new Recorder(0), seconds: 0 }, // empty: skipped, never reset
+        { controller: second, seconds: 0.2 },
+      ],
+    });
+    const dt = spider.controlDt;
+    expect(r.end).toBe('completed');
+    expect(r.leadInSeconds).toBeCloseTo(0.3, 12);
+    expect([first.resets, second.resets, cand.resets]).toEqual([1, 1, 1]);
+    expect(first.times).toEqual(Array.from({ length: 6 }, (_, k) => k * dt));
+    expect(second.times).toEqual(Array.from({ length: 12 }, (_, k) => (6 + k) * dt));
+    expect(cand.times[0]).toBeCloseTo(18 * dt, 12);
+    expect(spider.targetLog).toHaveLength(18 + SCORED);
+    expect(r.steps).toBe(SCORED);
+  });
+
+  it("lets the episode's own controller drive a segment ('self'), with the episode's sensors", () => {
+    const { options } = fake();
+    const stander = new Recorder(0);
+    const cand = new Recorder(0.5);
+    runEpisode(cand, SHORT, 3, {
+      ...options,
+      sensors: { clock: 'constant' },
+      leadIn: [
+        { controller: SELF, seconds: 0.1 },
+        { controller: stander, seconds: 0.1, sensors: {} },
+      ],
+    });
+    // Its own walk, then (after the stander's 6 steps) the scored phase: reset at each start.
+    expect(cand.resets).toBe(2);
+    expect(cand.times).toHaveLength(6 + SCORED);
+    expect(cand.sin.every((v) => v === 1)).toBe(true);
+    expect(stander.sin.some((v) => v !== 1)).toBe(true);
+  });
+
+  it('is the same episode as one segment alone, and draws each segment on its own stream', () => {
+    const range = { min: 0.1, max: 0.4 };
+    const one = runEpisode(new Recorder(0.1), SHORT, 5, { ...fake().options, leadIn: { controller: new Recorder(-0.1), seconds: range } });
+    const seq = runEpisode(new Recorder(0.1), SHORT, 5, { ...fake().options, leadIn: [{ controller: new Recorder(-0.1), seconds: range }] });
+    expect(seq).toEqual(one);
+    const dt = 1 / 60;
+    const firsts = Array.from({ length: 20 }, (_, seed) => leadInSteps(range, seed, dt, 0));
+    const seconds = Array.from({ length: 20 }, (_, seed) => leadInSteps(range, seed, dt, 1));
+    expect(firsts).toEqual(Array.from({ length: 20 }, (_, seed) => leadInSteps(range, seed, dt)));
+    expect(seconds).not.toEqual(firsts);
+    const two = runEpisode(new Recorder(0.1), SHORT, 5, {
+      ...fake().options,
+      leadIn: [
+        { controller: new Recorder(-0.1), seconds: range },
+        { controller: new Recorder(0.2), seconds: range },
+      ],
+    });
+    expect(two.leadInSeconds).toBeCloseTo((leadInSteps(range, 5, dt, 0) + leadInSteps(range, 5, dt, 1)) * dt, 12);
+  });
+
+  it('names the failing segment of a sequence', () => {
+    const r = runEpisode(new Recorder(0), SHORT, 0, {
+      ...fake().options,
+      leadIn: [
+        { controller: new Recorder(0), seconds: 0.1 },
+        { controller: new Recorder(0, 2), seconds: 0.1 },
+      ],
+    });
+    expect(r.end).toBe('controller-error');
+    expect(r.reason).toBe('lead-in 2: lead-in broke');
   });
 });

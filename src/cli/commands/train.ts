@@ -88,15 +88,21 @@ function nextStage(run: EvolutionRun, path: string): EvolutionRun {
 }
 
 /**
- * evaluation.leadIn.controller.genomeFile given as a path is replaced by the file's content, so
- * that workers and checkpoints carry the lead-in as data (a resumed run needs no other file).
+ * evaluation.leadIn[.N].controller.genomeFile given as a path is replaced by the file's content,
+ * so that workers and checkpoints carry the lead-in as data (a resumed run needs no other file).
  */
 function inlineLeadInGenomeFile(o: Record<string, unknown>, settingsPath: string, flag: string): void {
-  const evaluation = o.evaluation as { leadIn?: { controller?: { genomeFile?: unknown } } } | undefined;
-  const controller = evaluation?.leadIn?.controller;
+  type Segment = { controller?: { genomeFile?: unknown } } | undefined;
+  const lead = (o.evaluation as { leadIn?: Segment | Segment[] } | undefined)?.leadIn;
+  if (Array.isArray(lead)) lead.forEach((segment, i) => inlineSegmentGenomeFile(segment, `evaluation.leadIn.${i}`, settingsPath, flag));
+  else inlineSegmentGenomeFile(lead, 'evaluation.leadIn', settingsPath, flag);
+}
+
+function inlineSegmentGenomeFile(segment: { controller?: { genomeFile?: unknown } } | undefined, path: string, settingsPath: string, flag: string): void {
+  const controller = segment?.controller;
   if (typeof controller !== 'object' || controller === null || typeof controller.genomeFile !== 'string') return;
   const file = resolve(dirname(settingsPath), controller.genomeFile);
-  const field = `${flag} ${settingsPath}: evaluation.leadIn.controller.genomeFile`;
+  const field = `${flag} ${settingsPath}: ${path}.controller.genomeFile`;
   if (!existsSync(file)) throw new UsageError(`${field}: no such file '${file}'`);
   try {
     controller.genomeFile = JSON.parse(JSON.stringify(parseGenomeFile(readFileSync(file, 'utf8'), file)));

@@ -1,30 +1,42 @@
 /**
- * The lead-in: unscored seconds in which another controller drives the spider before the scored
- * phase, so that a candidate is judged from the states that controller leaves behind (a stander
- * after a walk, a walker after a stand). Its length is fixed or drawn from the episode's seed on
- * a stream of its own, so adding a lead-in leaves every other seeded draw (the start-pose
- * perturbation) as it was.
+ * The lead-in: unscored seconds in which other controllers drive the spider before the scored
+ * phase, so that a candidate is judged from the states they leave behind (a stander after a walk,
+ * a walker after a stand that followed its own walk). It is one segment or a sequence of them;
+ * each segment's length is fixed or drawn from the episode's seed on a stream of its own, so
+ * adding a lead-in leaves every other seeded draw (the start-pose perturbation) as it was, and a
+ * one-segment sequence is the same episode as that segment alone.
  */
 import type { Controller } from '../../core/controller';
 import { Rng, mixSeed } from '../../core/rng/rng';
 import type { JointRanges } from '../actuators';
 import type { SensorSettings } from '../sensors';
 
+/** A segment driven by the episode's own controller (a walker judged after its own walk and a stand). */
+export const SELF = 'self';
+
 export interface LeadInOptions {
   /**
-   * The controller that drives first (reset when the lead-in begins), or a factory over the
-   * episode's spider for controllers that need its joint ranges (the rest pose, the sine gait).
+   * The controller that drives this segment (reset when the segment begins): a controller, a
+   * factory over the episode's spider for controllers that need its joint ranges (the rest pose,
+   * the sine gait), or 'self', the episode's own controller with the episode's sensor settings.
    */
-  controller: Controller | ((joints: JointRanges) => Controller);
+  controller: Controller | ((joints: JointRanges) => Controller) | typeof SELF;
   /** Unscored seconds, or a range [min, max] drawn uniformly from the episode's seed. */
   seconds: number | { min: number; max: number };
-  /** The lead-in controller's sensor settings over the defaults (a genome evolved with other
+  /** The segment controller's sensor settings over the defaults (a genome evolved with other
    *  sensors); absent: the episode's own. */
   sensors?: Partial<SensorSettings>;
 }
 
-/** Distinguishes the lead-in's draw from the episode's other seeded draws. */
+/** One segment or a sequence, in driving order. */
+export type LeadIn = LeadInOptions | readonly LeadInOptions[];
+
+/** Distinguishes the lead-in's draws from the episode's other seeded draws (segment i adds i). */
 const LEAD_IN_STREAM = 0x1ead1;
+
+export function leadInSegments(lead: LeadIn): readonly LeadInOptions[] {
+  return Array.isArray(lead) ? lead : [lead as LeadInOptions];
+}
 
 /** Every problem with lead-in seconds, each naming its field (empty when valid). */
 export function leadInSecondsProblems(seconds: LeadInOptions['seconds']): string[] {
@@ -37,15 +49,31 @@ export function leadInSecondsProblems(seconds: LeadInOptions['seconds']): string
   return problems;
 }
 
-/** Control steps of the lead-in for this episode seed (a pure function of its arguments). */
-export function leadInSteps(seconds: LeadInOptions['seconds'], seed: number, dt: number): number {
+/** Control steps of segment `index` for this episode seed (a pure function of its arguments). */
+export function leadInSteps(seconds: LeadInOptions['seconds'], seed: number, dt: number, index = 0): number {
   const problems = leadInSecondsProblems(seconds);
   if (problems.length > 0) throw new Error(problems.join('; '));
-  const s = typeof seconds === 'number' ? seconds : seconds.min === seconds.max ? seconds.min : new Rng(mixSeed(seed, LEAD_IN_STREAM)).uniform(seconds.min, seconds.max);
+  const s = typeof seconds === 'number' ? seconds : seconds.min === seconds.max ? seconds.min : new Rng(mixSeed(seed, LEAD_IN_STREAM + index)).uniform(seconds.min, seconds.max);
   return Math.round(s / dt);
 }
 
-export function leadInController(options: LeadInOptions, joints: JointRanges): Controller {
-  const c = options.controller;
-  return typeof c === 'function' ? c(joints) : c;
+/** A segment as the episode drives it. */
+export interface LeadInSegment {
+  /** null: the episode's own controller. */
+  readonly controller: Controller | null;
+  readonly steps: number;
+  /** null: the episode's own sensor settings. */
+  readonly sensors: Partial<SensorSettings> | null;
+}
+
+/** The segments of one episode, their lengths drawn from its seed; empty segments are kept (their draws are). */
+export function buildLeadIn(lead: LeadIn, seed: number, dt: number, joints: JointRanges): LeadInSegment[] {
+  return leadInSegments(lead).map((o, i) => {
+    const c = o.controller;
+    return {
+      controller: c === SELF ? null : typeof c === 'function' ? c(joints) : c,
+      steps: leadInSteps(o.seconds, seed, dt, i),
+      sensors: c === SELF ? null : (o.sensors ?? null),
+    };
+  });
 }

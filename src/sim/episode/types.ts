@@ -4,7 +4,7 @@ import type { SpiderOptions } from '../physics/spider';
 import type { SensorSettings, SternumFrame } from '../sensors';
 import type { SpiderSim, Vec3Out } from '../spider-api';
 import type { TaskSettings } from '../tasks/registry';
-import type { LeadInOptions } from './lead-in';
+import type { LeadIn } from './lead-in';
 import type { EpisodeSummary } from './summary';
 import type { EpisodeTrace } from './trace';
 
@@ -32,15 +32,16 @@ export interface EpisodeOptions<S extends EpisodeSpider = EpisodeSpider> {
    */
   perturbation?: { jointAngle: number; seconds: number } | null;
   /**
-   * Lead-in (switch robustness): after the preparation and any perturbation, another controller
-   * drives the spider for some unscored seconds; then the episode's controller takes over (reset,
+   * Lead-in (switch robustness): after the preparation and any perturbation, other controllers
+   * drive the spider for some unscored seconds, one segment after another (a segment may be the
+   * episode's own controller, 'self', each segment's controller reset as it begins); then the episode's controller takes over (reset,
    * as a drive-mode switch resets it) and the scored phase begins. The summary and the walk task
    * measure from where the lead-in left the sternum. The controllers' clock (the `time` argument
    * and the sin/cos inputs) runs on across the takeover, from 0 when the lead-in begins: drive mode
    * and the switching experiments keep the episode's clock at a switch, so the candidate learns to
    * take over at any phase of it. Task time (lifespan, checks) counts scored seconds only.
    */
-  leadIn?: LeadInOptions | null;
+  leadIn?: LeadIn | null;
   /** Scored seconds, overriding the task's (Infinity for a live session). */
   seconds?: number;
   /** Keep going when the task says stop (a live session); the end reason stays 'completed'. */

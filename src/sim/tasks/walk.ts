@@ -13,11 +13,15 @@
  * Optional sideways weight k (not in the thesis; 1 by default): max(max_z − k·max_|x|, 0), so that
  * a walker whose path curves a little within the episode — and a lot over a minute — loses to a
  * straight one.
+ * Optional interlock limit (not in the thesis): the episode ends, like vital contact 'end', when two
+ * legs have touched for longer than that without a break (the thesis's walker locked a foreleg
+ * under two hind legs after a switch; with survival 'lifespan' such a walker scores less).
  */
 import { z } from 'zod';
 import type { SpiderSim, Vec3Out } from '../spider-api';
 import { VitalContactLog, baseSettingsFields, vitalContactRuleSchema } from './common';
 import type { StepVerdict, Task, TaskDefinition, TaskStepInfo } from './task';
+import { InterlockDetector } from '../interlock';
 import { VibrationMeter } from './vibration';
 
 const hopelessCheckSchema = z.strictObject({
@@ -41,6 +45,8 @@ export const walkSettingsSchema = z.strictObject({
   survival: z.enum(['none', 'lifespan']).default('none'),
   /** k in max(max_z − k·max_|x|, 0); absent: 1, the thesis (absent, so older run settings keep their bytes). */
   sidewaysWeight: z.number().nonnegative().optional(),
+  /** Stop when two legs have touched for longer than this many seconds (absent: never, the thesis). */
+  interlockSeconds: z.number().positive().max(60).optional(),
 });
 export type WalkSettings = z.infer<typeof walkSettingsSchema>;
 
@@ -64,13 +70,21 @@ export class WalkTask implements Task {
   private readonly checks: readonly { atSeconds: number; minDistance: number }[];
   private readonly vibration: VibrationMeter;
   private readonly vital = new VitalContactLog();
+  private interlocks: InterlockDetector | null = null;
+  private readonly legLeg = new Uint8Array(64);
 
   constructor(readonly settings: WalkSettings) {
     this.vibration = new VibrationMeter(settings.vibrationHz);
     this.checks = [...settings.hopeless].sort((a, b) => a.atSeconds - b.atSeconds);
   }
 
-  begin(_spider: SpiderSim, origin?: Readonly<Vec3Out>): void {
+  begin(spider: SpiderSim, origin?: Readonly<Vec3Out>): void {
+    const limit = this.settings.interlockSeconds;
+    if (limit !== undefined) {
+      const steps = Math.round(limit / spider.controlDt);
+      if (this.interlocks?.minSteps !== steps) this.interlocks = new InterlockDetector(steps);
+      this.interlocks.reset();
+    }
     this.maxZ = 0;
     this.maxAbsX = 0;
     this.x0 = origin ? origin.x : 0;
@@ -99,6 +113,14 @@ export class WalkTask implements Task {
     if (info.vitalContact && this.settings.vitalContact === 'end') {
       this.stopReason = 'vital-contact';
       return 'stop';
+    }
+    if (this.interlocks) {
+      spider.readLegLegContacts(this.legLeg);
+      this.interlocks.step(this.legLeg);
+      if (this.interlocks.events.length > 0) {
+        this.stopReason = 'interlock';
+        return 'stop';
+      }
     }
     // Half a step of slack so a check at t lands on the step that reaches t despite rounding.
     while (this.nextCheck < this.checks.length && info.time >= this.checks[this.nextCheck]!.atSeconds - info.dt / 2) {

@@ -80,8 +80,10 @@ export class FakeSpider implements SpiderSim {
   vitalContact(): boolean {
     return this.vital;
   }
+  /** The 8×8 leg-leg contact matrix the spider reports (row-major). */
+  legLeg = new Uint8Array(64);
   readLegLegContacts(out: Uint8Array): void {
-    out.fill(0);
+    out.set(this.legLeg);
   }
   readGroundContacts(out: Uint8Array): void {
     out.set(this.ground);

@@ -91,6 +91,43 @@ describe('walk fitness', () => {
     expect(walkSettingsSchema.safeParse({ task: 'walk', survival: 'forever' }).success).toBe(false);
   });
 
+  it('interlockSeconds: stops once two legs have touched for longer than that without a break', () => {
+    const contact = (spider: FakeSpider, on: boolean) => {
+      spider.legLeg.fill(0);
+      if (on) spider.legLeg[1 * 8 + 2] = 1; // L2 touches L3
+    };
+    const feed = (pattern: boolean[], overrides: Record<string, unknown>) => {
+      const task = new WalkTask(walkSettingsSchema.parse({ task: 'walk', vitalContact: 'ignore', ...overrides }));
+      const spider = new FakeSpider(); // controlDt 1/60: 0.05 s = 3 steps
+      task.begin(spider);
+      const verdicts = pattern.map((on, k) => {
+        contact(spider, on);
+        spider.position = { x: 0, y: 1, z: 0.1 * k };
+        return task.step(spider, info(k));
+      });
+      return { task, verdicts };
+    };
+    // Runs of 3 touching steps (not longer than 0.05 s) broken by a free step: never stops.
+    const broken = feed([true, true, true, false, true, true, true, false], { interlockSeconds: 0.05 });
+    expect(broken.verdicts.every((v) => v === 'continue')).toBe(true);
+    // A fourth touching step in a row is an interlock.
+    const locked = feed([false, true, true, true, true], { interlockSeconds: 0.05 });
+    expect(locked.verdicts).toEqual(['continue', 'continue', 'continue', 'continue', 'stop']);
+    expect(locked.task.stopReason).toBe('interlock');
+    expect(locked.task.fitness()).toBeCloseTo(0.4, 12);
+    // Absent (the thesis): contact is ignored; begin starts the count again.
+    expect(feed([true, true, true, true, true, true], {}).verdicts.every((v) => v === 'continue')).toBe(true);
+    const again = new WalkTask(walkSettingsSchema.parse({ task: 'walk', interlockSeconds: 0.05 }));
+    const spider = new FakeSpider();
+    for (const pass of [0, 1]) {
+      again.begin(spider);
+      contact(spider, true);
+      const v = [0, 1, 2].map((k) => again.step(spider, info(k)));
+      expect(v, `pass ${pass}`).toEqual(['continue', 'continue', 'continue']);
+    }
+    expect(walkSettingsSchema.safeParse({ task: 'walk', interlockSeconds: 0 }).success).toBe(false);
+  });
+
   it("variant 'ignore': vital contact changes nothing", () => {
     const { task } = run(PATH, { vitalContact: 'ignore' }, [1, 1, 1, 1]);
     expect(task.fitness()).toBeCloseTo(1.4, 14);

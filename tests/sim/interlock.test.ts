@@ -1,6 +1,6 @@
 // The interlock detector on constructed leg-leg contact sequences (60 steps a second).
 import { describe, expect, it } from 'vitest';
-import { InterlockDetector, interlockLabel } from '../../src/control/interlock';
+import { InterlockDetector, interlockLabel } from '../../src/sim/interlock';
 
 const STEPS_05S = 30; // 0.5 s at 1/60 s: a contact must last more than this
 
