@@ -46,6 +46,13 @@ export interface EvolutionReporter {
   onGenerationEnd?(record: GenerationRecord, run: EvolutionRun): void | Promise<void>;
 }
 
+/** What a training stage may change: the task, the evaluation, the controller (not NEAT or the substrate). */
+export interface StageOverrides {
+  task?: Record<string, unknown>;
+  evaluation?: Record<string, unknown>;
+  controller?: Record<string, unknown>;
+}
+
 export class EvolutionRun {
   private constructor(
     readonly settings: RunSettings,
@@ -66,14 +73,20 @@ export class EvolutionRun {
 
   /**
    * A new training stage: the same population goes on under changed task or evaluation settings
-   * (a curriculum: e.g. longer episodes once it walks). The champion so far is forgotten, because
+   * or controller settings (a curriculum: e.g. longer episodes once it walks; the yaw measured
+   * from the takeover heading). The champion so far is forgotten, because
    * the new fitness does not compare with the old; everything else (NEAT state, generator, log)
    * carries on, so the stage is as reproducible as the run.
    */
-  nextStage(overrides: { task?: Record<string, unknown>; evaluation?: Record<string, unknown> }): EvolutionRun {
+  nextStage(overrides: StageOverrides): EvolutionRun {
     const task = { ...this.settings.task, ...overrides.task };
     if (task.task !== this.settings.task.task) throw new Error(`a stage cannot change the task ('${this.settings.task.task}' to '${String(task.task)}')`);
-    const settings = parseRunSettings({ ...this.settings, task, evaluation: { ...this.settings.evaluation, ...overrides.evaluation } });
+    const settings = parseRunSettings({
+      ...this.settings,
+      task,
+      evaluation: { ...this.settings.evaluation, ...overrides.evaluation },
+      controller: { ...this.settings.controller, ...overrides.controller },
+    });
     this.population.forgetBestEver();
     return new EvolutionRun(settings, this.population, this.records);
   }

@@ -137,23 +137,25 @@ describe('train and replay, end to end', () => {
     expect(resumed.stderr).toMatch(/--recipe cannot change a resumed run/);
   });
 
-  it('--next-stage goes on from a checkpoint under new task settings, forgetting the old champion; refuses other keys', () => {
+  it('--next-stage goes on from a checkpoint under new task and controller settings, forgetting the old champion; refuses other keys', () => {
     const r = cli('train', '--task', 'walk', '--population', '4', '--generations', '1', '--seconds', '0.2', '--seed', '5', '--workers', '0', '--out', 'n.json');
     expect(r.status).toBe(0);
-    writeFileSync(join(dir, 'stage2.json'), JSON.stringify({ task: { seconds: 0.3, sidewaysWeight: 2 } }));
+    writeFileSync(join(dir, 'stage2.json'), JSON.stringify({ task: { seconds: 0.3, sidewaysWeight: 2 }, controller: { heading: 'takeover' } }));
     const staged = cli('train', '--resume', 'n.checkpoint.json', '--next-stage', 'stage2.json', '--generations', '2', '--workers', '0', '--out', 'n2.json');
     expect(staged.stderr).toMatch(/done: 2 generations/);
     expect(staged.status).toBe(0);
     const checkpoint = JSON.parse(readFileSync(join(dir, 'n2.checkpoint.json'), 'utf8'));
     expect(checkpoint.settings.task).toMatchObject({ task: 'walk', seconds: 0.3, sidewaysWeight: 2 });
     expect(checkpoint.settings.seed).toBe(5);
+    expect(checkpoint.settings.controller).toMatchObject({ activationsPerStep: 8, heading: 'takeover' });
     const champion = JSON.parse(readFileSync(join(dir, 'n2.json'), 'utf8'));
     expect(champion.provenance.generation).toBe(1); // found under the new stage, not carried over from generation 0
     expect(champion.task).toMatchObject({ seconds: 0.3, sidewaysWeight: 2 });
+    expect(champion.controller.heading).toBe('takeover');
     writeFileSync(join(dir, 'stage-bad.json'), JSON.stringify({ task: { seconds: 1 }, neat: { populationSize: 9 } }));
     const bad = cli('train', '--resume', 'n.checkpoint.json', '--next-stage', 'stage-bad.json', '--generations', '2', '--workers', '0', '--out', 'n3.json');
     expect(bad.status).toBe(2);
-    expect(bad.stderr).toMatch(/may change only 'task' and 'evaluation', not 'neat'/);
+    expect(bad.stderr).toMatch(/may change only 'task', 'evaluation' and 'controller', not 'neat'/);
     writeFileSync(join(dir, 'stage-task.json'), JSON.stringify({ task: { task: 'stand' } }));
     expect(cli('train', '--resume', 'n.checkpoint.json', '--next-stage', 'stage-task.json', '--generations', '2', '--workers', '0', '--out', 'n3.json').stderr).toMatch(/cannot change the task/);
     expect(cli('train', '--task', 'walk', '--next-stage', 'stage2.json', '--out', 'n3.json').stderr).toMatch(/--next-stage goes with --resume/);

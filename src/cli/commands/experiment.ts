@@ -11,7 +11,7 @@ import { runResponsiveness, type ResponsivenessResult } from '../../control/resp
 import { runRobustness, type RobustnessResult } from '../../control/robustness';
 import type { ResponseSummary } from '../../control/response-time';
 import type { ControllerPair, ControllerSpec, Role } from '../../control/switching-run';
-import type { RecurrentState } from '../../core/hyperneat/network-controller';
+import type { HeadingReference, RecurrentState } from '../../core/hyperneat/network-controller';
 import { THESIS_STANDER_SUBSTRATE, THESIS_SUBSTRATE } from '../../core/hyperneat/substrate';
 import { parseAnyGenome } from '../../core/genome-io/load-genome';
 import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrate';
@@ -23,6 +23,7 @@ const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustne
   [--stand-substrate F] [--walk-substrate F]   substrate dumps for MultiNEAT genomes (default: the thesis's)
   [--stand-activations K] [--walk-activations K] network activations per step (MultiNEAT default 4 / 8)
   [--recurrent flush|keep]  network state between steps (default: each genome file's; flush for MultiNEAT)
+  [--heading world|takeover] what a network's yaw input is measured from (default: each genome file's; world)
   [--incoming reset|carry]  the incoming controller's state at a switch (default reset)
   [--blend SECONDS]         blend outputs over this time after a switch (default 0 = off)
   responsiveness: [--cycles C (10)] [--phase-seconds T (5)] [--speed full|horizontal] [--speed-window T (0.1)]
@@ -46,6 +47,8 @@ function loadSpec(role: Role, values: Values): ControllerSpec {
   const substrateFile = values[`${role}-substrate`];
   const activations = values[`${role}-activations`];
   const recurrent = values.recurrent as RecurrentState | undefined;
+  const heading = values.heading as HeadingReference | undefined;
+  const overrides = { ...(recurrent ? { recurrentState: recurrent } : {}), ...(heading ? { heading } : {}) };
   const scripted = SCRIPTED_SPECS[file];
   if (scripted) {
     if (substrateFile !== undefined || activations !== undefined) throw new UsageError(`--${role}-substrate/--${role}-activations are for genomes, not ${file}`);
@@ -55,14 +58,14 @@ function loadSpec(role: Role, values: Values): ControllerSpec {
   const k = activations === undefined ? undefined : intArg(`${role}-activations`, activations, 1, 1, 1000);
   if (loaded.kind === 'genome-file') {
     if (substrateFile !== undefined) throw new UsageError(`--${role}-substrate is only for MultiNEAT genome files (a genome file carries its substrate)`);
-    const controller = { ...loaded.controller, ...(k ? { activationsPerStep: k } : {}), ...(recurrent ? { recurrentState: recurrent } : {}) };
+    const controller = { ...loaded.controller, ...(k ? { activationsPerStep: k } : {}), ...overrides };
     // A file's sensors (when it records them) fill in the defaults it was evolved with.
     const sensors = loaded.file.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...loaded.file.sensors } : undefined;
     return genomeSpec(basename(file), loaded.genome, loaded.substrate, controller, sensors);
   }
   const substrate =
     typeof substrateFile === 'string' ? parseMultineatSubstrate(readText(substrateFile), substrateFile) : role === 'walk' ? THESIS_SUBSTRATE : THESIS_STANDER_SUBSTRATE;
-  const controller = { ...thesisControllerSettings(role), ...(k ? { activationsPerStep: k } : {}), ...(recurrent ? { recurrentState: recurrent } : {}) };
+  const controller = { ...thesisControllerSettings(role), ...(k ? { activationsPerStep: k } : {}), ...overrides };
   return genomeSpec(basename(file), loaded.genome, substrate, controller, thesisSensors(role));
 }
 
@@ -128,6 +131,7 @@ export async function run(argv: string[]): Promise<number> {
         'stand-activations': { type: 'string' },
         'walk-activations': { type: 'string' },
         recurrent: { type: 'string' },
+        heading: { type: 'string' },
         incoming: { type: 'string' },
         blend: { type: 'string' },
         cycles: { type: 'string' },
@@ -160,6 +164,7 @@ export async function run(argv: string[]): Promise<number> {
     if (kind === 'responsiveness') only(['seeds', 'first-seed', 'minutes', 'solo-seconds'], 'robustness');
     else only(['cycles', 'phase-seconds', 'speed', 'speed-window', 'hold', 'seed'], 'responsiveness');
     choice('recurrent', values.recurrent, ['flush', 'keep'] as const);
+    choice('heading', values.heading, ['world', 'takeover'] as const);
     const switching = {
       incoming: choice('incoming', values.incoming, ['reset', 'carry'] as const) ?? 'reset',
       blendSeconds: numberArg('blend', values.blend, 0, 0, 10),

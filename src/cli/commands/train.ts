@@ -11,7 +11,7 @@ import type { BatchEvaluator } from '../../evolution/batch-evaluator';
 import { restoreCheckpoint } from '../../evolution/checkpoint';
 import * as genomeHandler from '../../evolution/evaluate-genome';
 import type { GenomeEvaluation, GenomeJob } from '../../evolution/evaluate-genome';
-import { EvolutionRun, evolve } from '../../evolution/evolution-run';
+import { EvolutionRun, evolve, type StageOverrides } from '../../evolution/evolution-run';
 import { createNodeWorkerPool, defaultNodePoolSize } from '../../evolution/node-worker-endpoint';
 import { SerialEvaluator } from '../../evolution/serial-evaluator';
 import { RECIPES, isRecipe, recipeOverrides } from '../../evolution/recipes';
@@ -30,8 +30,8 @@ const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--popul
   --recipe R       named overrides instead of --settings: ours (training/walk-rest.settings.json,
                    stand-rest-switch.settings.json) or thesis (none; also the default)
   --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)
-  --next-stage FILE  with --resume: go on under new { task, evaluation } overrides (a curriculum
-                   stage, e.g. longer episodes); the champion so far is forgotten, the rest carries on`;
+  --next-stage FILE  with --resume: go on under new { task, evaluation, controller } overrides (a
+                   curriculum stage, e.g. longer episodes); the champion so far is forgotten, the rest carries on`;
 
 const OPTIONS = {
   task: { type: 'string' },
@@ -75,13 +75,13 @@ function readOverrides(task: TaskName, path: string | undefined, recipe: string 
   return json as RunSettingsOverrides;
 }
 
-/** --next-stage FILE: a resumed run under new task/evaluation overrides, all checked here. */
+/** --next-stage FILE: a resumed run under new task/evaluation/controller overrides, all checked here. */
 function nextStage(run: EvolutionRun, path: string): EvolutionRun {
   const o = readOverrides(run.settings.task.task as TaskName, path, undefined, '--next-stage') as Record<string, unknown>;
-  const extra = Object.keys(o).filter((k) => k !== 'task' && k !== 'evaluation');
-  if (extra.length > 0) throw new UsageError(`--next-stage ${path}: a stage may change only 'task' and 'evaluation', not ${extra.map((k) => `'${k}'`).join(', ')}`);
+  const extra = Object.keys(o).filter((k) => k !== 'task' && k !== 'evaluation' && k !== 'controller');
+  if (extra.length > 0) throw new UsageError(`--next-stage ${path}: a stage may change only 'task', 'evaluation' and 'controller', not ${extra.map((k) => `'${k}'`).join(', ')}`);
   try {
-    return run.nextStage(o as { task?: Record<string, unknown>; evaluation?: Record<string, unknown> });
+    return run.nextStage(o as StageOverrides);
   } catch (e) {
     throw new UsageError(`--next-stage ${path}: ${(e as Error).message}`);
   }

@@ -89,6 +89,7 @@ function canonical(f: GenomeFile): Record<string, unknown> {
       recurrentState: f.controller.recurrentState,
       // written only when not the default, so files from before the option keep their bytes
       ...(f.controller.outputOrigin !== undefined && f.controller.outputOrigin !== 'mid-range' ? { outputOrigin: f.controller.outputOrigin } : {}),
+      ...(f.controller.heading !== undefined && f.controller.heading !== 'world' ? { heading: f.controller.heading } : {}),
     },
   };
   if (f.sensors !== undefined) {

@@ -10,10 +10,16 @@
  * added to the outputs that hold the rest pose (`restOutputs`, which the simulation supplies: see
  * src/sim/spider-controller.ts), so an untrained network already stands and evolution only has
  * to learn departures from a stable stance — as the scripted sine gait does.
+ *
+ * heading says what the yaw input is measured from. 'world' (the thesis): the spawn heading, so a
+ * walker steers back towards it whichever way it faces. 'takeover' (ours): the heading when the
+ * controller was last reset — at a switch, or when an episode hands it the body — so it treats the
+ * way it faces at a takeover as forward, as it did in training, however far earlier switches
+ * turned the body. It assumes the normalised attitude (yaw/π in (−1, 1]).
  */
 import { z } from 'zod';
 import type { Controller } from '../controller';
-import { SLOT_COUNT } from '../layout/body-grid';
+import { MISC_SLOTS, SLOT_COUNT } from '../layout/body-grid';
 import type { GenomeData } from '../neat/genome-types';
 import type { NetworkData } from '../network/network-data';
 import { RecurrentNetwork } from '../network/recurrent-network';
@@ -22,6 +28,7 @@ import type { Substrate } from './substrate';
 
 export type RecurrentState = 'flush' | 'keep';
 export type OutputOrigin = 'mid-range' | 'rest-pose';
+export type HeadingReference = 'world' | 'takeover';
 
 export interface NetworkControllerSettings {
   /** Synchronous activations per control step (a signal crosses one link per activation). */
@@ -29,6 +36,8 @@ export interface NetworkControllerSettings {
   recurrentState: RecurrentState;
   /** What a zero output means (see the file comment); 'mid-range' when absent. */
   outputOrigin?: OutputOrigin;
+  /** What the yaw input is measured from (see the file comment); 'world' when absent. */
+  heading?: HeadingReference;
 }
 
 export const DEFAULT_NETWORK_CONTROLLER_SETTINGS: Readonly<NetworkControllerSettings> = Object.freeze({
@@ -47,6 +56,7 @@ export const networkControllerSettingsSchema = z
     activationsPerStep: z.number().int().min(1).max(1000),
     recurrentState: z.enum(['flush', 'keep']),
     outputOrigin: z.enum(['mid-range', 'rest-pose']).optional(),
+    heading: z.enum(['world', 'takeover']).optional(),
   })
   .strict();
 
@@ -68,6 +78,10 @@ export class NetworkController implements Controller {
   readonly settings: Readonly<NetworkControllerSettings>;
   /** Added to every output when outputOrigin is 'rest-pose', else null. */
   private readonly origin: Float64Array | null;
+  /** The inputs with the yaw re-referenced (heading 'takeover'), else null. */
+  private readonly relative: Float64Array | null;
+  /** The yaw input at the last takeover; NaN until the first act after a reset. */
+  private yawAtTakeover = Number.NaN;
 
   /** `restOutputs`: the 56 outputs that hold the rest pose, required for outputOrigin 'rest-pose'. */
   constructor(network: NetworkData | RecurrentNetwork, settings: Partial<NetworkControllerSettings> = {}, restOutputs?: Float64Array) {
@@ -81,6 +95,7 @@ export class NetworkController implements Controller {
     } else {
       this.origin = null;
     }
+    this.relative = this.settings.heading === 'takeover' ? new Float64Array(SLOT_COUNT) : null;
     const { inputCount, outputCount } = this.network;
     if (inputCount !== SLOT_COUNT || outputCount !== SLOT_COUNT) {
       throw new Error(`a spider controller needs ${SLOT_COUNT} inputs and outputs; this network has ${inputCount} and ${outputCount}`);
@@ -89,16 +104,30 @@ export class NetworkController implements Controller {
 
   reset(): void {
     this.network.flush();
+    this.yawAtTakeover = Number.NaN;
   }
 
   act(inputs: Float64Array, _time: number, outputs: Float64Array): void {
     const net = this.network;
     if (this.settings.recurrentState === 'flush') net.flush();
-    net.setInputs(inputs);
+    net.setInputs(this.relative ? this.relativeInputs(inputs) : inputs);
     net.activateTimes(this.settings.activationsPerStep);
     net.readOutputs(outputs);
     const origin = this.origin;
     if (origin) for (let i = 0; i < SLOT_COUNT; i++) outputs[i] = outputs[i]! + origin[i]!;
+  }
+
+  /** The inputs with the yaw measured from the takeover heading, wrapped to (−1, 1]. */
+  private relativeInputs(inputs: Float64Array): Float64Array {
+    const yaw = inputs[MISC_SLOTS.yaw]!;
+    if (Number.isNaN(this.yawAtTakeover)) this.yawAtTakeover = yaw;
+    let d = yaw - this.yawAtTakeover;
+    if (d > 1) d -= 2;
+    else if (d <= -1) d += 2;
+    const out = this.relative!;
+    out.set(inputs);
+    out[MISC_SLOTS.yaw] = d;
+    return out;
   }
 }
 

@@ -68,6 +68,14 @@ describe('genome file', () => {
     expect(problemsOf(text.replace('"rest-pose"', '"rest"')).join('\n')).toMatch(/controller\.outputOrigin/);
   });
 
+  it("stores the controller's heading only when it is 'takeover', and round-trips it", () => {
+    const text = formatGenomeFile(walkerFile({ controller: { activationsPerStep: 8, recurrentState: 'flush', heading: 'takeover' } }));
+    expect(parseGenomeFile(text).controller.heading).toBe('takeover');
+    expect(formatGenomeFile(parseGenomeFile(text))).toBe(text);
+    expect(formatGenomeFile(walkerFile({ controller: { activationsPerStep: 8, recurrentState: 'flush', heading: 'world' } }))).toBe(formatGenomeFile(walkerFile()));
+    expect(problemsOf(text.replace('"takeover"', '"north"')).join('\n')).toMatch(/controller\.heading/);
+  });
+
   it('rejects bad sensor settings by path', () => {
     const json = JSON.parse(formatGenomeFile(walkerFile({ sensors: { clockRate: 6 } })));
     json.sensors.clockRate = -1;

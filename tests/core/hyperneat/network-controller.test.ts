@@ -83,3 +83,43 @@ describe('NetworkController outputOrigin', () => {
     expect(() => parseNetworkControllerSettings({ outputOrigin: 'middle' })).toThrow(/outputOrigin/);
   });
 });
+
+describe('NetworkController heading', () => {
+  const data = decodeGenome(walker, THESIS_SUBSTRATE);
+  const YAW = 2; // MISC_SLOTS.yaw
+  const withYaw = (step: number, yaw: number) => {
+    const v = inputsAt(step);
+    v[YAW] = yaw;
+    return v;
+  };
+  const run = (c: NetworkController, yaws: number[]) =>
+    yaws.map((yaw, k) => {
+      const out = new Float64Array(56);
+      c.act(withYaw(k, yaw), 0, out);
+      return Array.from(out);
+    });
+
+  it("'takeover' measures the yaw input from the first step after a reset, wrapped to (−1, 1]", () => {
+    const world = new NetworkController(data, { activationsPerStep: 8 });
+    const takeover = new NetworkController(data, { activationsPerStep: 8, heading: 'takeover' });
+    // Facing 0.3 at the takeover and turning on: the network sees 0, 0.1, 0.2.
+    expect(run(takeover, [0.3, 0.4, 0.5])).toEqual(run(world, [0, 0.1, 0.2]));
+    // Across the ±1 seam (±180°): 0.9 → −0.95 is a turn of +0.15, not −1.85.
+    takeover.reset();
+    const seam = run(takeover, [0.9, -0.95]);
+    world.reset();
+    const expected = run(world, [0, 0.15]);
+    seam[1]!.forEach((v, i) => expect(v).toBeCloseTo(expected[1]![i]!, 12));
+    // After a reset the reference is taken again.
+    takeover.reset();
+    expect(run(takeover, [-0.6])).toEqual(run(world, [0]));
+  });
+
+  it("'world' (the default) passes the yaw through, and bad values are named", () => {
+    const world = new NetworkController(data, { activationsPerStep: 8, heading: 'world' });
+    const plain = new NetworkController(data, { activationsPerStep: 8 });
+    expect(run(world, [0.3, -0.7])).toEqual(run(plain, [0.3, -0.7]));
+    expect(run(plain, [0.3])).not.toEqual(run(plain, [0]));
+    expect(() => parseNetworkControllerSettings({ heading: 'north' })).toThrow(/heading/);
+  });
+});
