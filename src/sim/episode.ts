@@ -19,7 +19,7 @@ import { drawPerturbation } from './episode/perturbation';
 import { SummaryTracker } from './episode/summary';
 import { TraceRecorder, type TraceRow } from './episode/trace';
 import { createSpider, type SpiderOptions } from './physics/spider';
-import { DEFAULT_SENSOR_SETTINGS, sternumFrameFromSpawn, writeSensorVector, type SensorSettings, type SternumFrame } from './sensors';
+import { DEFAULT_SENSOR_SETTINGS, sternumFrameFromSpawn, sternumUpness, writeSensorVector, type SensorSettings, type SternumFrame } from './sensors';
 import { ACTUATED_JOINT_COUNT, type QuatOut, type Vec3Out } from './spider-api';
 import { createTask, taskSettings, type TaskSettings, type TaskSettingsInput } from './tasks/registry';
 import type { Task, TaskStepInfo } from './tasks/task';
@@ -133,7 +133,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     this.trace = traceOpt ? new TraceRecorder(this.scoredSteps, this.dt, this.spider.bodyCount, withBodies) : null;
     this.poses = withBodies ? new Float64Array(7 * this.spider.bodyCount) : null;
     this.summaryTracker = new SummaryTracker(this.frame);
-    this.info = { step: 0, time: 0, dt: this.dt, anglesBefore: this.angles, targets: this.targets, vitalContact: false, vitalParts: 0 };
+    this.info = { step: 0, time: 0, dt: this.dt, anglesBefore: this.angles, targets: this.targets, vitalContact: false, vitalParts: 0, upness: 1 };
     if (this.prepSteps === 0) this.enterNextPhase();
     else this.spider.setPreparation(true);
   }
@@ -302,10 +302,11 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     info.time = time;
     info.vitalContact = s.vitalContact();
     info.vitalParts = info.vitalContact ? this.countVitalParts() : 0;
+    s.sternumQuaternion(this.q);
+    info.upness = sternumUpness(this.q, this.frame);
     const verdict = this.task.step(s, info);
 
     s.sternumPosition(this.p);
-    s.sternumQuaternion(this.q);
     this.summaryTracker.record(time, this.dt, this.p, this.q, info.vitalContact);
     if (this.trace) {
       s.sternumVelocity(this.v);

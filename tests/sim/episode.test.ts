@@ -107,6 +107,17 @@ describe('episode phases and the control loop', () => {
     expect([on.end, on.steps]).toEqual(['completed', 60]);
   });
 
+  it("hands the task the sternum's tilt after each step (a walk's tilt limit ends it)", () => {
+    // The spawn is −90° about x; from scored step 10 on, −50°: tilted 40° from upright.
+    const script: FakeSpider['script'] = (s, k) => {
+      const half = ((k >= PREP + 10 ? -50 : -90) * Math.PI) / 360;
+      s.quaternion = { x: Math.sin(half), y: 0, z: 0, w: Math.cos(half) };
+    };
+    const r = runEpisode(new RecordingController(), { ...SHORT, tiltLimitDegrees: 30 }, 0, withFake(script).options);
+    expect([r.end, r.reason, r.steps]).toEqual(['task', 'tilted', 11]);
+    expect(runEpisode(new RecordingController(), { ...SHORT, tiltLimitDegrees: 45 }, 0, withFake(script).options).end).toBe('completed');
+  });
+
   it('runs an early-stop hook after every scored step', () => {
     const { options } = withFake((s, k) => (s.position = { x: 0, y: 1, z: 0.1 * k }));
     const seen: number[] = [];

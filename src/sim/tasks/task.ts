@@ -40,6 +40,8 @@ export interface TaskStepInfo {
    * 1 if any did (the thesis's penalty counted each of its 29 vital parts).
    */
   readonly vitalParts: number;
+  /** The cosine of the sternum's tilt from upright after this step (1 upright, < 0 upside down). */
+  readonly upness: number;
 }
 
 export type StepVerdict = 'continue' | 'stop';

@@ -16,8 +16,12 @@
  * Optional interlock limit (not in the thesis): the episode ends, like vital contact 'end', when two
  * legs have touched for longer than that without a break (the thesis's walker locked a foreleg
  * under two hind legs after a switch; with survival 'lifespan' such a walker scores less).
+ * Optional tilt limit (not in the thesis): the episode ends when the sternum tilts further than
+ * that from upright — the way a leaping walker flips over begins tens of degrees before a vital
+ * part lands, so a walker that keeps a margin wins over one that recovers by luck.
  */
 import { z } from 'zod';
+import { detCos } from '../../core/math/det-math';
 import type { SpiderSim, Vec3Out } from '../spider-api';
 import { VitalContactLog, baseSettingsFields, vitalContactRuleSchema } from './common';
 import type { StepVerdict, Task, TaskDefinition, TaskStepInfo } from './task';
@@ -47,6 +51,8 @@ export const walkSettingsSchema = z.strictObject({
   sidewaysWeight: z.number().nonnegative().optional(),
   /** Stop when two legs have touched for longer than this many seconds (absent: never, the thesis). */
   interlockSeconds: z.number().positive().max(60).optional(),
+  /** Stop when the sternum tilts further than this from upright (absent: never, the thesis). */
+  tiltLimitDegrees: z.number().positive().max(180).optional(),
 });
 export type WalkSettings = z.infer<typeof walkSettingsSchema>;
 
@@ -72,10 +78,14 @@ export class WalkTask implements Task {
   private readonly vital = new VitalContactLog();
   private interlocks: InterlockDetector | null = null;
   private readonly legLeg = new Uint8Array(64);
+  /** cos(tiltLimitDegrees), or −Infinity without a limit. */
+  private readonly minUpness: number;
 
   constructor(readonly settings: WalkSettings) {
     this.vibration = new VibrationMeter(settings.vibrationHz);
     this.checks = [...settings.hopeless].sort((a, b) => a.atSeconds - b.atSeconds);
+    const limit = settings.tiltLimitDegrees;
+    this.minUpness = limit === undefined ? -Infinity : detCos((limit * Math.PI) / 180);
   }
 
   begin(spider: SpiderSim, origin?: Readonly<Vec3Out>): void {
@@ -112,6 +122,10 @@ export class WalkTask implements Task {
     this.vital.record(info.vitalContact, info.vitalParts, info.dt);
     if (info.vitalContact && this.settings.vitalContact === 'end') {
       this.stopReason = 'vital-contact';
+      return 'stop';
+    }
+    if (info.upness < this.minUpness) {
+      this.stopReason = 'tilted';
       return 'stop';
     }
     if (this.interlocks) {

@@ -7,7 +7,7 @@ const dt = 0.1;
 const still = new Float64Array(40);
 
 function info(step: number, vitalParts = 0, targets = still): TaskStepInfo {
-  return { step, time: (step + 1) * dt, dt, anglesBefore: still, targets, vitalContact: vitalParts > 0, vitalParts };
+  return { step, time: (step + 1) * dt, dt, anglesBefore: still, targets, vitalContact: vitalParts > 0, vitalParts, upness: 1 };
 }
 
 /** Feeds a sternum path ([x, z] per step) to a walk task. */
@@ -126,6 +126,21 @@ describe('walk fitness', () => {
       expect(v, `pass ${pass}`).toEqual(['continue', 'continue', 'continue']);
     }
     expect(walkSettingsSchema.safeParse({ task: 'walk', interlockSeconds: 0 }).success).toBe(false);
+  });
+
+  it('tiltLimitDegrees: stops once the sternum tilts further than that from upright', () => {
+    const task = new WalkTask(walkSettingsSchema.parse({ task: 'walk', vitalContact: 'ignore', tiltLimitDegrees: 30 }));
+    const spider = new FakeSpider();
+    task.begin(spider);
+    const tilted = (k: number, degrees: number) => task.step(spider, { ...info(k), upness: Math.cos((degrees * Math.PI) / 180) });
+    expect([tilted(0, 0), tilted(1, 20), tilted(2, 29.9)]).toEqual(['continue', 'continue', 'continue']);
+    expect(tilted(3, 30.1)).toBe('stop');
+    expect(task.stopReason).toBe('tilted');
+    // Absent (the thesis): even upside down goes on.
+    const free = new WalkTask(walkSettingsSchema.parse({ task: 'walk', vitalContact: 'ignore' }));
+    free.begin(spider);
+    expect(free.step(spider, { ...info(0), upness: -1 })).toBe('continue');
+    expect(walkSettingsSchema.safeParse({ task: 'walk', tiltLimitDegrees: 0 }).success).toBe(false);
   });
 
   it("variant 'ignore': vital contact changes nothing", () => {
