@@ -22,6 +22,11 @@ export interface WalkPhaseResult {
   readonly relativeSpeed: number;
   /** Speed of the phase's last window over the solo speed; null if the phase is too short to judge. */
   readonly endRelativeSpeed: number | null;
+  /**
+   * Seconds from the switch to the end of the first window in which the walker covered ground at
+   * regainFraction of the solo speed or more; null if it never did within the phase.
+   */
+  readonly regainSeconds: number | null;
 }
 
 /** The walker alone: the reference speed, and its own falls and interlocks as a baseline. */
@@ -44,6 +49,8 @@ export interface SeedResult {
   readonly minRelativeSpeed: number | null;
   readonly regainJudged: number;
   readonly regainPassed: number;
+  /** Judged phases in which some window reached regainFraction (regainSeconds not null). */
+  readonly regainReached: number;
 }
 
 export interface RobustnessResult {
@@ -64,6 +71,10 @@ export interface RobustnessResult {
     readonly minRelativeSpeed: number | null;
     readonly regainJudged: number;
     readonly regainPassed: number;
+    /** Judged phases that reached regainFraction at some point, and the median and longest time it took. */
+    readonly regainReached: number;
+    readonly medianRegainSeconds: number | null;
+    readonly maxRegainSeconds: number | null;
     /** Regained ≥ regainFraction after every judged switch to walking, on every seed. */
     readonly regainedAfterEverySwitch: boolean;
     /** Runs that ended early (the body went unhealthy or a controller threw). */
@@ -134,6 +145,7 @@ export function analyseRobustnessSeed(run: SwitchingRun, s: RobustnessSettings, 
       seconds: len * dt,
       relativeSpeed: speed / soloSpeed,
       endRelativeSpeed: len >= judgeFrom ? progressSpeed(run.position, p.end - window, p.end, dt) / soloSpeed : null,
+      regainSeconds: firstRegain(run.position, p.start, p.end, window, dt, s.regainFraction * soloSpeed),
     });
   }
   const rel = walkPhases.map((w) => w.relativeSpeed);
@@ -148,7 +160,21 @@ export function analyseRobustnessSeed(run: SwitchingRun, s: RobustnessSettings, 
     minRelativeSpeed: rel.length ? Math.min(...rel) : null,
     regainJudged: judged.length,
     regainPassed: judged.filter((w) => w.endRelativeSpeed! >= s.regainFraction).length,
+    regainReached: judged.filter((w) => w.regainSeconds !== null).length,
   };
+}
+
+/** Seconds from `from` to the end of the first window of [from, to) at `speed` or faster; null if none. */
+export function firstRegain(position: Float64Array, from: number, to: number, window: number, dt: number, speed: number): number | null {
+  for (let end = from + window; end <= to; end++) if (progressSpeed(position, end - window, end, dt) >= speed) return (end - from) * dt;
+  return null;
+}
+
+function median(values: number[]): number | null {
+  if (values.length === 0) return null;
+  const v = [...values].sort((a, b) => a - b);
+  const m = v.length >> 1;
+  return v.length % 2 ? v[m]! : (v[m - 1]! + v[m]!) / 2;
 }
 
 export interface RobustnessProgress {
@@ -177,6 +203,8 @@ export function totalsOf(perSeed: readonly SeedResult[]): RobustnessResult['tota
   const sum = (f: (r: SeedResult) => number) => perSeed.reduce((a, r) => a + f(r), 0);
   const rel = perSeed.flatMap((r) => r.walkPhases.map((w) => w.relativeSpeed));
   const judged = sum((r) => r.regainJudged);
+  const isJudged = (w: WalkPhaseResult) => w.endRelativeSpeed !== null;
+  const regainTimes = perSeed.flatMap((r) => r.walkPhases.filter((w) => isJudged(w) && w.regainSeconds !== null).map((w) => w.regainSeconds!));
   const passed = sum((r) => r.regainPassed);
   return {
     seeds: perSeed.length,
@@ -190,6 +218,9 @@ export function totalsOf(perSeed: readonly SeedResult[]): RobustnessResult['tota
     minRelativeSpeed: rel.length ? Math.min(...rel) : null,
     regainJudged: judged,
     regainPassed: passed,
+    regainReached: sum((r) => r.regainReached),
+    medianRegainSeconds: median(regainTimes),
+    maxRegainSeconds: regainTimes.length ? Math.max(...regainTimes) : null,
     regainedAfterEverySwitch: judged > 0 && passed === judged && perSeed.every((r) => r.run.end === 'completed'),
     failedRuns: perSeed.filter((r) => r.run.end !== 'completed').length,
   };

@@ -35,6 +35,7 @@ describe('experiment CLI', () => {
     [['responsiveness', '--stand', 'rest-pose', '--walk', 'missing.genome'], /cannot read 'missing.genome'/],
     [['responsiveness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--seeds', '3'], /--seeds is for the robustness experiment/],
     [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--incoming', 'keep'], /--incoming must be one of reset, carry/],
+    [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--heading', 'north'], /--heading must be one of world, takeover/],
     [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--minutes', '0'], /--minutes must be a number from 0.05/],
     [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--bogus'], /Unknown option '--bogus'/],
   ])('%j', async (args, message) => {

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import type { Controller } from '../../src/core/controller';
 import { REST_POSE_SPEC, SINE_GAIT_SPEC } from '../../src/control/controller-specs';
 import { runResponsiveness } from '../../src/control/responsiveness';
-import { robustnessSchedule, runRobustness } from '../../src/control/robustness';
+import { firstRegain, robustnessSchedule, runRobustness } from '../../src/control/robustness';
 import { attachSwitcher } from '../../src/control/episode-switcher';
 import { SensorAdapter } from '../../src/control/sensor-adapter';
 import { robustnessSettings } from '../../src/control/settings';
@@ -76,7 +76,26 @@ describe('robustness', () => {
     for (const w of p.walkPhases) expect(w.relativeSpeed).toBeGreaterThan(0);
     expect(r.totals).toMatchObject({ seeds: 1, falls: 0, interlocks: 0, failedRuns: 0, switches: p.run.switchCount });
     expect(r.totals.regainJudged).toBe(p.walkPhases.filter((w) => w.endRelativeSpeed !== null).length);
+    expect(r.totals.regainReached).toBeGreaterThanOrEqual(r.totals.regainPassed);
+    expect(r.totals.regainReached).toBeLessThanOrEqual(r.totals.regainJudged);
     expect(runRobustness(pair, settings)).toEqual(r);
+  });
+
+  it('times the regain: from the switch to the end of the first window at the target speed', () => {
+    // Along +z at 0 units/s for 1 s, then 0.5, then 1, in 0.5-s windows (30 steps at 1/60 s): a
+    // window ending f steps into the fast part averages 0.5 + f/60, so ≥ 0.96 first at f = 28.
+    const dt = 1 / 60;
+    const n = 240;
+    const position = new Float64Array(3 * (n + 1));
+    let z = 0;
+    for (let k = 1; k <= n; k++) {
+      z += (k <= 60 ? 0 : k <= 120 ? 0.5 : 1) * dt;
+      position[3 * k + 2] = z;
+    }
+    expect(firstRegain(position, 0, n, 30, dt, 0.96)).toBeCloseTo(148 / 60, 9);
+    expect(firstRegain(position, 0, n, 30, dt, 0.49)).toBeCloseTo(1.5, 9); // the first window wholly at 0.5
+    expect(firstRegain(position, 0, 140, 30, dt, 0.96)).toBeNull(); // the phase ends before
+    expect(firstRegain(position, 60, n, 30, dt, 0.49)).toBeCloseTo(0.5, 9); // timed from the phase's start
   });
 
   it('rejects bad settings naming the field', () => {

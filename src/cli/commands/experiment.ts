@@ -115,6 +115,7 @@ function printRobustness(r: RobustnessResult, wall: number): void {
   if (solo) out.push(`the walker alone, ${f(solo.seconds, 0)} s: ${f(solo.speed, 3)} units/s, ${solo.falls} falls (${f(solo.vitalSeconds, 1)} s with a vital part down), ${solo.interlocks} interlocks`);
   out.push(`walking speed relative to the walker alone: mean ${f(t.meanRelativeSpeed)}, min ${f(t.minRelativeSpeed)}`);
   out.push(`regained ≥ ${s.regainFraction} of solo speed by the end of ${t.regainPassed}/${t.regainJudged} walk phases ≥ ${s.regainMinPhaseSeconds} s: ${t.regainedAfterEverySwitch ? 'yes, after every one' : 'no'}`);
+  out.push(`reached ≥ ${s.regainFraction} of solo speed at some point in ${t.regainReached}/${t.regainJudged} of them: median ${f(t.medianRegainSeconds)} s after the switch, longest ${f(t.maxRegainSeconds)} s`);
   out.push(`${f(t.seeds * s.minutes * 60, 0)} simulated s in ${f(wall, 1)} s wall`);
   process.stdout.write(`${out.join('\n')}\n`);
 }
