@@ -28,9 +28,9 @@ describe('bundled champions', () => {
     expect(s.drift).toBeLessThanOrEqual(0.5);
   });
 
-  it('walk.json is the walk-r8 run champion and walks: ≥ 7 units in 15 s, ≥ 3× that at 60 s, no vital contact, sideways ≤ a fifth', () => {
+  it('walk.json is the walk-r9 run champion and walks: ≥ 7 units in 15 s, ≥ 3× that at 60 s, no vital contact, sideways ≤ a fifth', () => {
     const text = read('public/genomes/walk.json');
-    expect(text).toBe(read('training/runs/walk-r8.json'));
+    expect(text).toBe(read('training/runs/walk-r9.json'));
     const s = replay60(parseGenomeFile(text, 'walk.json'));
     expect(s.distance_z_at_15s).toBeGreaterThanOrEqual(7);
     expect(s.distance_z).toBeGreaterThanOrEqual(3 * s.distance_z_at_15s!);
