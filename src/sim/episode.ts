@@ -63,8 +63,9 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
   private readonly scoredSteps: number;
   private readonly sensorSettings: SensorSettings;
   private readonly leadIn: readonly LeadInSegment[];
-  /** Each segment's sensor settings, resolved once. */
+  /** Each segment's sensor settings and the prefix of its messages ('lead-in: ', 'lead-in 2: '), made once. */
   private readonly leadInSensors: readonly SensorSettings[];
+  private readonly leadInPrefixes: readonly string[];
   private readonly leadInStepCount: number;
   /** The lead-in segment driving now, and the lead-in step at which the next one begins. */
   private segment = -1;
@@ -122,6 +123,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     const lead = options.leadIn ?? null;
     this.leadIn = lead ? buildLeadIn(lead, seed, this.dt, this.spider) : [];
     this.leadInSensors = this.leadIn.map((g) => (g.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...g.sensors } : this.sensorSettings));
+    this.leadInPrefixes = this.leadIn.map((_, i) => (this.leadIn.length === 1 ? 'lead-in: ' : `lead-in ${i + 1}: `));
     this.leadInStepCount = this.leadIn.reduce((n, g) => n + g.steps, 0);
 
     const names = this.spider.bodyNames;
@@ -178,8 +180,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     if (this.phaseNow === 'lead-in') {
       if (this.phaseSteps === this.segmentEnd && !this.enterNextSegment()) return false;
       const i = this.segment;
-      const where = this.leadIn.length === 1 ? 'lead-in: ' : `lead-in ${i + 1}: `;
-      if (!this.drive(this.leadIn[i]!.controller ?? this.controllerRef, this.phaseSteps * this.dt, this.leadInSensors[i]!, where)) return false;
+      if (!this.drive(this.leadIn[i]!.controller ?? this.controllerRef, this.phaseSteps * this.dt, this.leadInSensors[i]!, this.leadInPrefixes[i]!)) return false;
     } else {
       if (this.phaseNow === 'perturbation') this.spider.setTargets(this.perturbTargets!);
       this.spider.stepControl();
@@ -255,8 +256,7 @@ export class Episode<S extends EpisodeSpider = EpisodeSpider> {
     try {
       (g.controller ?? this.controllerRef).reset();
     } catch (e) {
-      const where = this.leadIn.length === 1 ? 'lead-in' : `lead-in ${this.segment + 1}`;
-      this.finish('controller-error', `${where}: reset: ${errorMessage(e)}`);
+      this.finish('controller-error', `${this.leadInPrefixes[this.segment]}reset: ${errorMessage(e)}`);
       return false;
     }
     return true;
