@@ -11,6 +11,7 @@
  * Step convention: speed[i] is the speed after step i; a switch at step s takes effect at step s,
  * so reaching the threshold at step i is a response time of (i + 1 − s)·dt.
  */
+import { sortedMedian } from '../core/math/median';
 
 export type Crossing = 'below' | 'above';
 
@@ -56,10 +57,9 @@ export interface ResponseSummary {
 export function summarizeResponses(times: readonly (number | null)[]): ResponseSummary {
   const hit = times.filter((t): t is number => t !== null).sort((a, b) => a - b);
   const n = hit.length;
-  const median = n === 0 ? null : n % 2 === 1 ? hit[(n - 1) / 2]! : (hit[n / 2 - 1]! + hit[n / 2]!) / 2;
   return {
     mean: n === 0 ? null : hit.reduce((s, t) => s + t, 0) / n,
-    median,
+    median: sortedMedian(hit),
     max: n === 0 ? null : hit[n - 1]!,
     reached: n,
     missed: times.length - n,

@@ -5,6 +5,7 @@
  * phase's mean walking speed relative to the walker alone (the same walker, same seed and start,
  * never switched), and whether it regains `regainFraction` of that speed by the end of the phase.
  */
+import { sortedMedian } from '../core/math/median';
 import { Rng, mixSeed } from '../core/rng/rng';
 import { resolveSpiderOptions } from '../sim/physics/options';
 import { summarizeRun, type RunSummary } from './run-summary';
@@ -149,7 +150,7 @@ export function analyseRobustnessSeed(run: SwitchingRun, s: RobustnessSettings, 
     });
   }
   const rel = walkPhases.map((w) => w.relativeSpeed);
-  const judged = walkPhases.filter((w) => w.endRelativeSpeed !== null);
+  const judged = walkPhases.filter(isJudged);
   return {
     seed,
     soloSpeed,
@@ -170,11 +171,9 @@ export function firstRegain(position: Float64Array, from: number, to: number, wi
   return null;
 }
 
-function median(values: number[]): number | null {
-  if (values.length === 0) return null;
-  const v = [...values].sort((a, b) => a - b);
-  const m = v.length >> 1;
-  return v.length % 2 ? v[m]! : (v[m - 1]! + v[m]!) / 2;
+/** A walk phase long enough to judge whether it regained the solo speed. */
+function isJudged(w: WalkPhaseResult): boolean {
+  return w.endRelativeSpeed !== null;
 }
 
 export interface RobustnessProgress {
@@ -203,7 +202,6 @@ export function totalsOf(perSeed: readonly SeedResult[]): RobustnessResult['tota
   const sum = (f: (r: SeedResult) => number) => perSeed.reduce((a, r) => a + f(r), 0);
   const rel = perSeed.flatMap((r) => r.walkPhases.map((w) => w.relativeSpeed));
   const judged = sum((r) => r.regainJudged);
-  const isJudged = (w: WalkPhaseResult) => w.endRelativeSpeed !== null;
   const regainTimes = perSeed.flatMap((r) => r.walkPhases.filter((w) => isJudged(w) && w.regainSeconds !== null).map((w) => w.regainSeconds!));
   const passed = sum((r) => r.regainPassed);
   return {
@@ -219,7 +217,7 @@ export function totalsOf(perSeed: readonly SeedResult[]): RobustnessResult['tota
     regainJudged: judged,
     regainPassed: passed,
     regainReached: sum((r) => r.regainReached),
-    medianRegainSeconds: median(regainTimes),
+    medianRegainSeconds: sortedMedian(regainTimes.sort((a, b) => a - b)),
     maxRegainSeconds: regainTimes.length ? Math.max(...regainTimes) : null,
     regainedAfterEverySwitch: judged > 0 && passed === judged && perSeed.every((r) => r.run.end === 'completed'),
     failedRuns: perSeed.filter((r) => r.run.end !== 'completed').length,

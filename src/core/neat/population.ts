@@ -8,6 +8,7 @@
  * carried over unchanged keeps its id, every changed child gets a new one). The whole state,
  * RNG included, round-trips through plain JSON, so a checkpoint resumes exactly.
  */
+import { sortedMedian } from '../math/median';
 import { Rng } from '../rng/rng';
 import type { GenomeData } from './genome-types';
 import { cloneGenome, createInitialGenome, type GenomeInit } from './genome';
@@ -167,7 +168,6 @@ export class Population {
     const fitness = this.fitness;
     const values = this._genomes.map((g) => fitness.get(g.id)!);
     const sorted = [...values].sort((a, b) => a - b);
-    const mid = sorted.length >> 1;
     let bestIdx = 0;
     values.forEach((v, i) => {
       if (v > values[bestIdx]!) bestIdx = i;
@@ -176,7 +176,7 @@ export class Population {
       generation: this._generation,
       best: values[bestIdx]!,
       mean: values.reduce((a, b) => a + b, 0) / values.length,
-      median: sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2,
+      median: sortedMedian(sorted) ?? Number.NaN,
       bestGenomeId: this._genomes[bestIdx]!.id,
       compatThreshold: this._compatThreshold,
       speciesCount: this._species.length,

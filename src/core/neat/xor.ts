@@ -5,6 +5,7 @@
  */
 import { Activation } from '../cppn/activation';
 import { compileCppn } from '../cppn/cppn-network';
+import { sortedMedian } from '../math/median';
 import { mixSeed, Rng } from '../rng/rng';
 import type { GenomeData } from './genome-types';
 import { hiddenCount, type GenomeInit } from './genome';
@@ -106,12 +107,11 @@ export function summariseXor(results: readonly XorRunResult[]): XorSummary {
   const n = results.length;
   const evals = results.map((r) => r.evaluations).sort((a, b) => a - b);
   const mean = (xs: number[]) => (xs.length > 0 ? xs.reduce((a, b) => a + b, 0) / xs.length : 0);
-  const mid = n >> 1;
   return {
     runs: n,
     solved: results.filter((r) => r.solved).length,
     evals_mean: mean(evals),
-    evals_median: n === 0 ? 0 : n % 2 ? evals[mid]! : (evals[mid - 1]! + evals[mid]!) / 2,
+    evals_median: sortedMedian(evals) ?? 0,
     evals_worst: n === 0 ? 0 : evals[n - 1]!,
     hidden_mean: mean(results.map((r) => r.hidden)),
     connections_mean: mean(results.map((r) => r.connections)),

@@ -21,6 +21,7 @@
  * part lands, so a walker that keeps a margin wins over one that recovers by luck.
  */
 import { z } from 'zod';
+import { LEG_COUNT } from '../../core/layout/body-grid';
 import { detCos } from '../../core/math/det-math';
 import type { SpiderSim, Vec3Out } from '../spider-api';
 import { VitalContactLog, baseSettingsFields, vitalContactRuleSchema } from './common';
@@ -77,7 +78,7 @@ export class WalkTask implements Task {
   private readonly vibration: VibrationMeter;
   private readonly vital = new VitalContactLog();
   private interlocks: InterlockDetector | null = null;
-  private readonly legLeg = new Uint8Array(64);
+  private readonly legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
   /** cos(tiltLimitDegrees), or −Infinity without a limit. */
   private readonly minUpness: number;
 

@@ -1,0 +1,11 @@
+import { describe, expect, it } from 'vitest';
+import { sortedMedian } from '../../../src/core/math/median';
+
+describe('sortedMedian', () => {
+  it('is the middle value, or the mean of the middle two, and null for none', () => {
+    expect(sortedMedian([1, 2, 9])).toBe(2);
+    expect(sortedMedian([1, 2, 4, 9])).toBe(3);
+    expect(sortedMedian([5])).toBe(5);
+    expect(sortedMedian([])).toBeNull();
+  });
+});
