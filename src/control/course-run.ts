@@ -5,10 +5,11 @@
  * waypoint's bearing is more than `deadbandDegrees` off the heading. Each seed is a pure function
  * of (controllers, course, seed, options).
  *
- * Measured per seed: whether every waypoint was reached in the time limit, falls (vital contact
- * starting), leg interlocks, the largest distance of the sternum from the course line, and for
- * each turn the pilot began (a waypoint reached, the next one more than 45° off) the seconds
- * until the body had turned 90° — or as far as the turn asked, when it asked for less.
+ * Measured per seed: whether every waypoint was reached in the time limit, falls (vital contact,
+ * counted as the switching experiments count it: findFalls), leg interlocks, the largest distance
+ * of the sternum from the course line, and for each turn the pilot began (a waypoint reached, the
+ * next one more than 45° off) the seconds until the body had turned 90° — or as far as the turn
+ * asked, when it asked for less.
  */
 import { LEG_COUNT } from '../core/layout/body-grid';
 import { sortedMedian } from '../core/math/median';
@@ -17,6 +18,7 @@ import { InterlockDetector } from '../sim/interlock';
 import type { Vec3Out } from '../sim/spider-api';
 import type { ControllerSpec } from '../controllers/controller-spec';
 import { type Course, coursePolyline, distanceToPolyline } from './course';
+import { findFalls } from './falls';
 import { attachSwitcher } from '../controllers/episode-switcher';
 import { wrapAngle } from '../core/math/angles';
 import { DEFAULT_HEADING_COMMANDER, HeadingCommander, type Turn } from './heading-commander';
@@ -29,6 +31,8 @@ export interface CourseOptions {
   readonly deadbandDegrees?: number;
   /** Leg-leg contact longer than this is an interlock (seconds). */
   readonly interlockSeconds?: number;
+  /** Vital contact separated by less than this is one fall (seconds), as in the switching experiments. */
+  readonly fallMergeSeconds?: number;
 }
 
 export interface CourseSeedResult {
@@ -74,12 +78,11 @@ export function runCourse(
   const commander = new HeadingCommander(DEFAULT_HEADING_COMMANDER);
   const interlocks = new InterlockDetector(Math.round((options.interlockSeconds ?? 0.5) / dt));
   const legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
+  const vital = new Uint8Array(Math.round(course.timeLimitSeconds / dt) + 1);
   const line = coursePolyline(course);
   const p: Vec3Out = { x: 0, y: 0, z: 0 };
 
   let next = 0;
-  let falls = 0;
-  let wasVital = false;
   let maxPathError = 0;
   let path = 0;
   let lastX = 0;
@@ -123,9 +126,7 @@ export function runCourse(
     path += Math.hypot(p.x - lastX, p.z - lastZ);
     lastX = p.x;
     lastZ = p.z;
-    const vital = spider.vitalContact();
-    if (vital && !wasVital) falls++;
-    wasVital = vital;
+    vital[episode.scoredStepCount - 1] = spider.vitalContact() ? 1 : 0;
     spider.readLegLegContacts(legLeg);
     interlocks.step(legLeg);
     if (finishedAt >= 0) continue;
@@ -145,6 +146,8 @@ export function runCourse(
     }
   }
   if (open) turnsUnfinished++;
+  const merge = Math.round((options.fallMergeSeconds ?? 0.5) / dt);
+  const falls = findFalls(vital, 0, episode.scoredStepCount, merge).length;
   const seconds = finishedAt >= 0 ? finishedAt : episode.scoredTime;
   return {
     seed,
