@@ -5,7 +5,7 @@
  */
 import type { NetworkControllerSettings } from '../core/hyperneat/controller-settings';
 import type { SensorSettings } from '../sim/sensors';
-import type { Role } from './switching-run';
+import type { Role } from './drivers';
 
 export function thesisSensors(role: Role): SensorSettings {
   return { attitude: 'thesis-raw', clock: role === 'walk' ? 'sin-cos' : 'constant' };

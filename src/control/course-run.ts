@@ -1,7 +1,8 @@
 /**
  * The course experiment: a pilot drives the spider round a course with the commands the drive
  * keys give — ↑ walk, ← / → turn while held (a HeadingCommander turning the episode's heading
- * command) — and, when the course is done, ↓ stand. The pilot holds a turn while the next
+ * command; a turning controller of that side drives meanwhile, when the set has one) — and, when
+ * the course is done, ↓ stand. The pilot holds a turn while the next
  * waypoint's bearing is more than `deadbandDegrees` off the heading. Each seed is a pure function
  * of (controllers, course, seed, options).
  *
@@ -17,14 +18,13 @@ import { Episode } from '../sim/episode';
 import { InterlockDetector } from '../sim/interlock';
 import type { Vec3Out } from '../sim/spider-api';
 import type { ControllerSpec } from '../controllers/controller-spec';
+import { type ControllerSet, type Driver, driverFor, driverLabels, driverSpecs } from './drivers';
 import { type Course, coursePolyline, distanceToPolyline } from './course';
 import { findFalls } from './falls';
 import { attachSwitcher } from '../controllers/episode-switcher';
 import { wrapAngle } from '../core/math/angles';
 import { DEFAULT_HEADING_COMMANDER, HeadingCommander, type Turn } from './heading-commander';
 import { IDLE } from '../controllers/scripted-controllers';
-
-export type CourseRole = 'stand' | 'walk';
 
 export interface CourseOptions {
   /** The pilot holds no turn while the bearing is within this many degrees of the heading. */
@@ -64,7 +64,7 @@ interface OpenTurn {
 
 export function runCourse(
   course: Course,
-  specs: Readonly<Record<CourseRole, ControllerSpec>>,
+  specs: ControllerSet,
   seed: number,
   options: CourseOptions = {},
 ): CourseSeedResult {
@@ -74,7 +74,7 @@ export function runCourse(
     ignoreTaskStop: true,
   });
   const dt = episode.dt;
-  const switcher = attachSwitcher(episode, specs, 'walk');
+  const switcher = attachSwitcher(episode, driverSpecs(specs) as Record<Driver, ControllerSpec>, 'walk');
   const commander = new HeadingCommander(DEFAULT_HEADING_COMMANDER);
   const interlocks = new InterlockDetector(Math.round((options.interlockSeconds ?? 0.5) / dt));
   const legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
@@ -117,6 +117,8 @@ export function runCourse(
         turnSeconds.push(t - open.start);
         open = null;
       }
+      // A turning controller takes the turn when there is one: a switch is a takeover, so the command restarts.
+      if (finishedAt < 0 && switcher.switchTo(driverFor(specs, 'walk', turn))) commander.reset();
       episode.headingCommand = commander.update(turn, heading, dt);
     }
     if (!episode.step()) break;
@@ -165,7 +167,8 @@ export function runCourse(
 
 export interface CourseResult {
   course: string;
-  controllers: Record<CourseRole, string>;
+  /** The label of each controller the pilot had (stand, walk and the turning ones there are). */
+  controllers: Partial<Record<Driver, string>>;
   runs: CourseSeedResult[];
   totals: {
     seeds: number;
@@ -182,7 +185,7 @@ export interface CourseResult {
 /** The course on seeds firstSeed … firstSeed + seeds − 1. */
 export function runCourseExperiment(
   course: Course,
-  specs: Readonly<Record<CourseRole, ControllerSpec>>,
+  specs: ControllerSet,
   seeds: number,
   firstSeed = 1,
   options: CourseOptions = {},
@@ -193,7 +196,7 @@ export function runCourseExperiment(
   const done = runs.filter((r) => r.finished);
   return {
     course: course.name,
-    controllers: { stand: specs.stand.label, walk: specs.walk.label },
+    controllers: driverLabels(specs),
     runs,
     totals: {
       seeds: runs.length,

@@ -10,7 +10,8 @@ import { responseTime, summarizeResponses, type Crossing, type ResponseSummary }
 import { summarizeRun, switchesOf, type RunSummary, type SwitchRecord } from './run-summary';
 import { responsivenessSettings, type ResponsivenessSettings, type ResponsivenessSettingsInput } from './settings';
 import { meanWalkingSpeed, smoothedSpeed } from './speed';
-import { scheduleFromSeconds, SwitchingRun, type ControllerPair, type Role } from './switching-run';
+import type { ControllerPair, Role } from './drivers';
+import { scheduleFromSeconds, SwitchingRun } from './switching-run';
 import { resolveSpiderOptions } from '../sim/physics/options';
 
 export interface ThresholdResult {

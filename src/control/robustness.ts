@@ -12,13 +12,8 @@ import type { Turn } from './heading-commander';
 import { summarizeRun, type RunSummary } from './run-summary';
 import { robustnessSettings, type RobustnessSettings, type RobustnessSettingsInput } from './settings';
 import { meanWalkingSpeed, progressSpeed } from './speed';
-import {
-  SwitchingRun,
-  type ControllerPair,
-  type Role,
-  type SchedulePhase,
-  type SwitchingRunOptions,
-} from './switching-run';
+import type { ControllerPair, ControllerSet, Role, TurnRole } from './drivers';
+import { SwitchingRun, type SchedulePhase, type SwitchingRunOptions } from './switching-run';
 
 /** Seeds of the schedules are mixed with this, so they differ from other uses of the same seed. */
 const SCHEDULE_STREAM = 0x5717c4;
@@ -76,6 +71,8 @@ export interface RobustnessResult {
   readonly experiment: 'robustness';
   readonly stand: string;
   readonly walk: string;
+  /** The turning controllers' labels, those there are (they drive the turning phases of `turns`). */
+  readonly turning: Readonly<Partial<Record<TurnRole, string>>>;
   readonly settings: RobustnessSettings;
   readonly dt: number;
   readonly totals: {
@@ -105,7 +102,10 @@ export interface RobustnessResult {
   readonly perSeed: readonly SeedResult[];
 }
 
-/** What a phase can be with `turns`: stand, walk, walk turning left, walk turning right. */
+/**
+ * What a phase can be with `turns`: stand, walk, walk turning left, walk turning right (driven by
+ * the side's turning controller when the set has one, else by the walker following the command).
+ */
 const TURNING_PHASES: readonly { role: Role; turn: Turn }[] = [
   { role: 'stand', turn: 0 },
   { role: 'walk', turn: 0 },
@@ -165,7 +165,7 @@ export function soloWalk(pair: ControllerPair, s: RobustnessSettings, seed: numb
 }
 
 /** The run of one seed, not yet stepped (the app can step it live). */
-export function robustnessRun(pair: ControllerPair, s: RobustnessSettings, seed: number): SwitchingRun {
+export function robustnessRun(pair: ControllerSet, s: RobustnessSettings, seed: number): SwitchingRun {
   const dt = resolveSpiderOptions({}).controlDt;
   return new SwitchingRun(pair, robustnessSchedule(s, seed, dt), runOptions(s, seed, dt));
 }
@@ -248,7 +248,7 @@ export interface RobustnessProgress {
 
 /** Runs the whole experiment: a pure function of (controllers, settings). */
 export function runRobustness(
-  pair: ControllerPair,
+  pair: ControllerSet,
   raw: RobustnessSettingsInput = {},
   progress: RobustnessProgress = {},
 ): RobustnessResult {
@@ -269,6 +269,10 @@ export function runRobustness(
     experiment: 'robustness',
     stand: pair.stand.label,
     walk: pair.walk.label,
+    turning: {
+      ...(pair['turn-left'] && { 'turn-left': pair['turn-left'].label }),
+      ...(pair['turn-right'] && { 'turn-right': pair['turn-right'].label }),
+    },
     settings: s,
     dt,
     totals: totalsOf(perSeed),

@@ -1,14 +1,15 @@
 /** What both experiments report about a switching run: its switches, falls and interlocks. */
 import { findFalls, vitalSteps } from './falls';
 import { interlockLabel } from '../sim/interlock';
-import type { Role, RunPhase, SwitchingRun } from './switching-run';
+import type { Driver } from './drivers';
+import type { RunPhase, SwitchingRun } from './switching-run';
 
 export interface SwitchRecord {
   /** First step driven by the incoming controller, and its time in scored seconds. */
   readonly step: number;
   readonly time: number;
-  readonly from: Role;
-  readonly to: Role;
+  readonly from: Driver;
+  readonly to: Driver;
   /** End (exclusive) of the phase it starts. */
   readonly end: number;
 }
@@ -17,14 +18,14 @@ export interface FallRecord {
   readonly time: number;
   readonly seconds: number;
   /** Who was driving when it began. */
-  readonly role: Role;
+  readonly role: Driver;
 }
 
 export interface InterlockRecord {
   readonly legs: string;
   readonly time: number;
   readonly seconds: number;
-  readonly role: Role;
+  readonly role: Driver;
 }
 
 export interface RunSummary {
@@ -41,19 +42,20 @@ export interface RunSummary {
   readonly interlockList: readonly InterlockRecord[];
 }
 
+/** Changes of the driving controller (a turn held by the same walker is not a switch). */
 export function switchesOf(phases: readonly RunPhase[], dt: number): SwitchRecord[] {
   const out: SwitchRecord[] = [];
   for (let i = 1; i < phases.length; i++) {
     const p = phases[i]!;
-    if (p.role !== phases[i - 1]!.role)
-      out.push({ step: p.start, time: p.start * dt, from: phases[i - 1]!.role, to: p.role, end: p.end });
+    if (p.driver !== phases[i - 1]!.driver)
+      out.push({ step: p.start, time: p.start * dt, from: phases[i - 1]!.driver, to: p.driver, end: p.end });
   }
   return out;
 }
 
-function roleAt(phases: readonly RunPhase[], step: number): Role {
-  for (const p of phases) if (step >= p.start && step < p.end) return p.role;
-  return phases[phases.length - 1]!.role;
+function driverAt(phases: readonly RunPhase[], step: number): Driver {
+  for (const p of phases) if (step >= p.start && step < p.end) return p.driver;
+  return phases[phases.length - 1]!.driver;
 }
 
 export function summarizeRun(run: SwitchingRun, fallMergeSeconds: number): RunSummary {
@@ -71,7 +73,7 @@ export function summarizeRun(run: SwitchingRun, fallMergeSeconds: number): RunSu
     fallList: falls.map((f) => ({
       time: f.start * dt,
       seconds: (f.end - f.start) * dt,
-      role: roleAt(phases, f.start),
+      role: driverAt(phases, f.start),
     })),
     vitalSeconds: vitalSteps(run.vital, 0, n) * dt,
     interlocks: interlocks.length,
@@ -79,7 +81,7 @@ export function summarizeRun(run: SwitchingRun, fallMergeSeconds: number): RunSu
       legs: interlockLabel(e),
       time: e.startStep * dt,
       seconds: e.steps * dt,
-      role: roleAt(phases, e.startStep),
+      role: driverAt(phases, e.startStep),
     })),
   };
 }

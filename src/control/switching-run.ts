@@ -1,7 +1,8 @@
 /**
- * One switching episode: a fresh spider, a stander and a walker behind a ControllerSwitcher, and a
- * schedule of phases (who drives, for how many control steps, and whether a turn is held: the drive
- * keys' ← / →, turning the episode's heading command). Stepped like an Episode (the app can
+ * One switching episode: a fresh spider, a stander and a walker (and the turning controllers there
+ * are: src/control/drivers.ts) behind a ControllerSwitcher, and a schedule of phases (who drives,
+ * for how many control steps, and whether a turn is held: the drive keys' ← / →, turning the
+ * episode's heading command). Stepped like an Episode (the app can
  * run one live); records every scored step's sternum velocity, position and vital contact, and
  * feeds the leg-leg contacts to an interlock detector. A pure function of (controllers, schedule,
  * options): no clock, no Math.random.
@@ -14,13 +15,9 @@ import { HeadingCommander, type Turn } from './heading-commander';
 import { InterlockDetector } from '../sim/interlock';
 import type { ControllerSpec } from '../controllers/controller-spec';
 import { attachSwitcher } from '../controllers/episode-switcher';
+import { type ControllerSet, type Driver, driverFor, driverSpecs, type Role } from './drivers';
 import { IDLE } from '../controllers/scripted-controllers';
 import type { ControllerSwitcher, SwitcherSettings } from '../controllers/switcher';
-
-export type Role = 'stand' | 'walk';
-export const ROLES: readonly Role[] = ['stand', 'walk'];
-
-export type ControllerPair = Readonly<Record<Role, ControllerSpec>>;
 
 export interface SchedulePhase {
   readonly role: Role;
@@ -43,13 +40,16 @@ export interface SwitchingRunOptions {
 export interface RunPhase {
   readonly role: Role;
   readonly turn: Turn;
+  /** The controller that drove it: the role's, or a turning controller (src/control/drivers.ts). */
+  readonly driver: Driver;
   readonly start: number;
   readonly end: number;
 }
 
 export class SwitchingRun {
   readonly episode: Episode;
-  readonly switcher: ControllerSwitcher<Role>;
+  readonly switcher: ControllerSwitcher<Driver>;
+  private readonly controllers: ControllerSet;
   readonly schedule: readonly SchedulePhase[];
   readonly dt: number;
   /** Scored steps the schedule asks for. */
@@ -70,7 +70,7 @@ export class SwitchingRun {
   /** Whether any phase holds a turn (without one the heading command stays 0 and is not computed). */
   private readonly turns: boolean;
 
-  constructor(controllers: ControllerPair, schedule: readonly SchedulePhase[], options: SwitchingRunOptions = {}) {
+  constructor(controllers: ControllerSet, schedule: readonly SchedulePhase[], options: SwitchingRunOptions = {}) {
     if (schedule.length === 0) throw new Error('a switching run needs at least one phase');
     for (const [i, p] of schedule.entries()) {
       if (!(Number.isInteger(p.steps) && p.steps >= 1))
@@ -88,7 +88,15 @@ export class SwitchingRun {
       seconds: this.totalSteps * this.dt,
       ignoreTaskStop: true,
     });
-    this.switcher = attachSwitcher<Role>(this.episode, controllers, schedule[0]!.role, options.switcher);
+    this.controllers = controllers;
+    const first = schedule[0]!;
+    const specs = driverSpecs(controllers) as Record<Driver, ControllerSpec>;
+    this.switcher = attachSwitcher(
+      this.episode,
+      specs,
+      driverFor(controllers, first.role, first.turn ?? 0),
+      options.switcher,
+    );
     this.velocity = new Float64Array(3 * this.totalSteps);
     this.position = new Float64Array(3 * (this.totalSteps + 1));
     this.vital = new Uint8Array(this.totalSteps);
@@ -123,7 +131,8 @@ export class SwitchingRun {
     while (k >= this.boundaries[this.phaseIdx + 1]!) this.phaseIdx++;
     const phase = this.schedule[this.phaseIdx]!;
     // A switch (or the scored phase's start) is a takeover: the command starts again from 0.
-    if (this.switcher.switchTo(phase.role) || k === 0) this.commander.reset();
+    const driver = driverFor(this.controllers, phase.role, phase.turn ?? 0);
+    if (this.switcher.switchTo(driver) || k === 0) this.commander.reset();
     if (this.turns) {
       ep.headingCommand = this.commander.update(phase.turn ?? 0, ep.heading(), this.dt);
     }
@@ -155,7 +164,9 @@ export class SwitchingRun {
       const start = this.boundaries[i]!;
       if (start >= this.steps) break;
       const p = this.schedule[i]!;
-      out.push({ role: p.role, turn: p.turn ?? 0, start, end: Math.min(this.boundaries[i + 1]!, this.steps) });
+      const turn = p.turn ?? 0;
+      const driver = driverFor(this.controllers, p.role, turn);
+      out.push({ role: p.role, turn, driver, start, end: Math.min(this.boundaries[i + 1]!, this.steps) });
     }
     return out;
   }

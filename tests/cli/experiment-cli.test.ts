@@ -62,11 +62,38 @@ describe('experiment CLI', () => {
       /--minutes must be a number from 0.05/,
     ],
     [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--bogus'], /Unknown option '--bogus'/],
+    [
+      ['responsiveness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--turn-left', 'sine-gait'],
+      /--turn-left is for the robustness or course experiment/,
+    ],
+    [
+      ['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--turn-right', 'missing.json'],
+      /cannot read 'missing.json'/,
+    ],
   ])('%j', async (args, message) => {
     const r = await inProcess(args);
     expect(r.status).toBe(2);
     expect(r.stderr).toMatch(message);
     expect(r.stdout).toBe('');
+  });
+
+  it('robustness --turns with a turning controller: it drives the left turns and is named in the result', async () => {
+    const args = ['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--turn-left', 'sine-gait'];
+    const r = await inProcess([
+      ...args,
+      '--turns',
+      '--minutes',
+      '0.2',
+      '--solo-seconds',
+      '1',
+      '--seeds',
+      '1',
+      '--json',
+    ]);
+    expect(r.status).toBe(0);
+    const json = JSON.parse(r.stdout);
+    expect(json.turning).toEqual({ 'turn-left': 'sine-gait' });
+    expect(json.totals.seeds).toBe(1);
   });
 
   it('prints one JSON line with response times, falls, interlocks and the wall time', () => {

@@ -8,6 +8,7 @@ import { firstRegain, robustnessSchedule, runRobustness } from '../../src/contro
 import { attachSwitcher } from '../../src/controllers/episode-switcher';
 import { SensorAdapter } from '../../src/controllers/sensor-adapter';
 import { robustnessSettings } from '../../src/control/settings';
+import { summarizeRun } from '../../src/control/run-summary';
 import { SwitchingRun } from '../../src/control/switching-run';
 import { Episode } from '../../src/sim/episode';
 
@@ -199,5 +200,38 @@ describe('switching with turns', () => {
     expect((run.episode.headingCommand * 180) / Math.PI).toBeCloseTo(30, 6);
     run.step();
     expect(run.episode.headingCommand).toBe(0);
+  });
+
+  it('a turning controller drives the walk phases that hold its turn: a switch, and the command restarts', () => {
+    // Counting stand-ins, so that who acted is visible: the sine gait under three names.
+    const acted: string[] = [];
+    const counting = (name: string) => ({
+      ...SCRIPTED_CONTROLLERS['sine-gait'],
+      label: name,
+      create: (spider: Parameters<(typeof SCRIPTED_CONTROLLERS)['sine-gait']['create']>[0]) => {
+        const c = SCRIPTED_CONTROLLERS['sine-gait'].create(spider);
+        return {
+          ...c,
+          act: (...a: Parameters<Controller['act']>) => (acted.push(name), c.act(...a)),
+          reset: () => c.reset(),
+        };
+      },
+    });
+    const set = { stand: SCRIPTED_CONTROLLERS['rest-pose'], walk: counting('walk'), 'turn-left': counting('left') };
+    const run = new SwitchingRun(set, [
+      { role: 'walk', steps: 20 },
+      { role: 'walk', steps: 20, turn: 1 },
+      { role: 'walk', steps: 20, turn: -1 }, // no turn-right controller: the walker turns by the command
+    ]);
+    let commandAtLeftStart = Number.NaN;
+    while (run.step()) if (run.stepCount === 21) commandAtLeftStart = run.episode.headingCommand;
+    expect(run.phases().map((p) => p.driver)).toEqual(['walk', 'turn-left', 'walk']);
+    // the takeover restarted the command: one step of 60°/s
+    expect((commandAtLeftStart * 180) / Math.PI).toBeCloseTo(1, 6);
+    const scored = acted.slice(-60);
+    expect(scored.slice(0, 20).every((n) => n === 'walk')).toBe(true);
+    expect(scored.slice(20, 40).every((n) => n === 'left')).toBe(true);
+    expect(scored.slice(40).every((n) => n === 'walk')).toBe(true);
+    expect(summarizeRun(run, 0.5).switchCount).toBe(2);
   });
 });

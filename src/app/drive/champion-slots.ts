@@ -2,7 +2,8 @@
  * The drive mode's slots and what fills them: a genome (a bundled champion or one the user loaded)
  * decoded into a network controller, or — while no genome is there — the slot's scripted stand-in
  * (rest pose for stand, sine gait for walk), marked as such so the HUD can say so. A slot without
- * a stand-in (steer) stays empty until a genome fills it, and its command falls back to another.
+ * a stand-in (steer, turn-left, turn-right) stays empty until a genome fills it, and its command
+ * falls back to another: without a turning genome the walker turns by the heading command alone.
  */
 import type { GenomeFile } from '../../core/genome-io/genome-file';
 import { parseGenomeFile } from '../../evolution/genome-files';
@@ -33,6 +34,8 @@ export interface SlotSpec {
 export const SLOTS = [
   { name: 'stand', move: 'stand', standIn: 'rest-pose', about: 'stands (↓ / Space)' },
   { name: 'steer', move: 'walk', standIn: null, about: 'walks and follows the heading command (↑, ← / →)' },
+  { name: 'turn-left', move: 'walk', turn: 'left', standIn: null, about: 'walks a left curve (↑ with ←)' },
+  { name: 'turn-right', move: 'walk', turn: 'right', standIn: null, about: 'walks a right curve (↑ with →)' },
   { name: 'walk', move: 'walk', standIn: 'sine-gait', about: 'walks (↑) while the steer slot is empty' },
 ] as const satisfies readonly SlotSpec[];
 

@@ -1,7 +1,7 @@
 /**
  * Drive mode's simulation: one open-ended live Episode whose controller the driver switches
- * between the slots (stand, steer, walk). A switch keeps the body where it is (same spider, same
- * clock) and starts the incoming controller from a clean state; the switch log feeds the HUD's
+ * between the slots (stand, steer, turn-left, turn-right, walk). A switch keeps the body where it
+ * is (same spider, same clock) and starts the incoming controller from a clean state; the switch log feeds the HUD's
  * speed chart marks. Reset builds a fresh spider with the active slot's controller. The switching
  * itself is src/controllers' ControllerSwitcher (the same strategy the switching experiments
  * measure). Turning: while a turn is held the episode's heading command moves (HeadingCommander,

@@ -10,7 +10,8 @@ import {
   type ResponsivenessSettings,
   type ResponsivenessSettingsInput,
 } from '../../control/settings';
-import type { ControllerPair, SwitchingRun } from '../../control/switching-run';
+import type { ControllerPair } from '../../control/drivers';
+import type { SwitchingRun } from '../../control/switching-run';
 import type { Vec3Out } from '../../sim/spider-api';
 import type { Episode } from '../../sim/episode';
 import { EpisodeSession } from '../episode-session';

@@ -1,18 +1,21 @@
 /**
  * `experiment course`: the steering experiment (src/control/course-run.ts) from the command line.
- * Without --stand/--walk it drives the bundled controllers (public/genomes).
+ * Without --stand/--walk/--turn-left/--turn-right it drives the bundled controllers (public/genomes).
  */
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import type { ControllerSpec } from '../../controllers/controller-spec';
 import { BUILT_IN_COURSES, type Course, parseCourse } from '../../control/course';
-import { type CourseResult, type CourseRole, runCourseExperiment } from '../../control/course-run';
+import { type CourseResult, runCourseExperiment } from '../../control/course-run';
+import { type ControllerSet, type Driver, TURN_ROLES } from '../../control/drivers';
 import { intArg, numberArg, UsageError } from '../args';
 
-/** The bundled controller files, which `--stand`/`--walk` replace. */
-export const BUNDLED_GENOMES: Readonly<Record<CourseRole, string>> = {
-  stand: fileURLToPath(new URL('../../../public/genomes/stand.json', import.meta.url)),
-  walk: fileURLToPath(new URL('../../../public/genomes/walk.json', import.meta.url)),
+const bundled = (role: Driver) => fileURLToPath(new URL(`../../../public/genomes/${role}.json`, import.meta.url));
+
+/** The bundled controller files, which `--stand`/`--walk`/`--turn-left`/`--turn-right` replace (turning ones when shipped). */
+export const BUNDLED_GENOMES: Readonly<Partial<Record<Driver, string>>> = {
+  stand: bundled('stand'),
+  walk: bundled('walk'),
+  ...Object.fromEntries(TURN_ROLES.filter((r) => existsSync(bundled(r))).map((r) => [r, bundled(r)])),
 };
 
 function loadCourse(name: string): Course {
@@ -42,7 +45,11 @@ function loadCourse(name: string): Course {
 const f = (x: number | null, digits = 2) => (x === null ? '—' : x.toFixed(digits));
 
 function print(r: CourseResult, wall: number): void {
-  const out = [`course ${r.course}: stand ${r.controllers.stand}, walk ${r.controllers.walk}`];
+  const out = [
+    `course ${r.course}: ${Object.entries(r.controllers)
+      .map(([role, label]) => `${role} ${label}`)
+      .join(', ')}`,
+  ];
   out.push(
     `${'seed'.padStart(5)} ${'finished'.padStart(8)} ${'waypoints'.padStart(9)} ${'seconds'.padStart(8)} ${'falls'.padStart(5)} ${'interlocks'.padStart(10)} ${'path err'.padStart(8)} ${'turn 90°'.padStart(8)}`,
   );
@@ -60,14 +67,10 @@ function print(r: CourseResult, wall: number): void {
   process.stdout.write(`${out.join('\n')}\n`);
 }
 
-export function runCourseCommand(
-  values: Record<string, string | boolean | undefined>,
-  loadSpec: (role: CourseRole) => ControllerSpec,
-): number {
+export function runCourseCommand(values: Record<string, string | boolean | undefined>, specs: ControllerSet): number {
   const name = values.course;
   if (typeof name !== 'string') throw new UsageError('experiment course needs --course square|figure8|FILE');
   const course = loadCourse(name);
-  const specs = { stand: loadSpec('stand'), walk: loadSpec('walk') };
   const started = performance.now();
   const r = runCourseExperiment(
     course,

@@ -12,7 +12,7 @@ import { isScriptedName, SCRIPTED_CONTROLLERS, SCRIPTED_NAMES } from '../../cont
 import { runResponsiveness, type ResponsivenessResult } from '../../control/responsiveness';
 import { runRobustness, type RobustnessResult } from '../../control/robustness';
 import type { ResponseSummary } from '../../control/response-time';
-import type { ControllerPair, Role } from '../../control/switching-run';
+import { type ControllerSet, type Driver, TURN_ROLES } from '../../control/drivers';
 import type { HeadingReference, RecurrentState } from '../../core/hyperneat/controller-settings';
 import { THESIS_STANDER_SUBSTRATE, THESIS_SUBSTRATE } from '../../core/hyperneat/substrate';
 import { assertDecodes } from '../../core/genome-io/decode-check';
@@ -35,6 +35,9 @@ const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustne
                   [--turns: switch among stand, walk, walk turning left / right instead of alternating]
   course:         --course square|figure8|FILE [--seeds N (10)] [--first-seed S (1)] [--deadband DEG (10)]
                   (--stand/--walk default to the bundled public/genomes/stand.json and walk.json)
+  [--turn-left FILE] [--turn-right FILE]  turning controllers: each drives while its turn is held in
+                  walking (robustness --turns, course); without one the walker turns by the heading
+                  command alone. course: the bundled public/genomes/turn-*.json when present; none: without
   [--json]                  one JSON line instead of tables`;
 
 function readText(path: string): string {
@@ -47,7 +50,7 @@ function readText(path: string): string {
 
 type Values = Record<string, string | boolean | undefined>;
 
-function loadSpec(role: Role, values: Values): ControllerSpec {
+function loadSpec(role: Driver, values: Values): ControllerSpec {
   const file = values[role];
   if (typeof file !== 'string')
     throw new UsageError(`--${role} FILE is required (a genome file, or ${SCRIPTED_NAMES.join(' / ')})\n${USAGE}`);
@@ -73,12 +76,24 @@ function loadSpec(role: Role, values: Values): ControllerSpec {
   const substrate =
     typeof substrateFile === 'string'
       ? parseMultineatSubstrate(readText(substrateFile), substrateFile)
-      : role === 'walk'
-        ? THESIS_SUBSTRATE
-        : THESIS_STANDER_SUBSTRATE;
+      : role === 'stand'
+        ? THESIS_STANDER_SUBSTRATE
+        : THESIS_SUBSTRATE;
   assertDecodes(loaded.genome, substrate, file);
-  const controller = { ...thesisControllerSettings(role), ...(k ? { activationsPerStep: k } : {}), ...overrides };
-  return genomeSpec(basename(file), loaded.genome, substrate, controller, thesisSensors(role));
+  const thesisRole = role === 'stand' ? 'stand' : 'walk';
+  const controller = { ...thesisControllerSettings(thesisRole), ...(k ? { activationsPerStep: k } : {}), ...overrides };
+  return genomeSpec(basename(file), loaded.genome, substrate, controller, thesisSensors(thesisRole));
+}
+
+/** stand and walk, and each turning controller given (a file or scripted name; 'none' or absent: without). */
+function loadControllers(values: Values): ControllerSet {
+  const set: { -readonly [K in Driver]?: ControllerSpec } = {
+    stand: loadSpec('stand', values),
+    walk: loadSpec('walk', values),
+  };
+  for (const side of TURN_ROLES)
+    if (values[side] !== undefined && values[side] !== 'none') set[side] = loadSpec(side, values);
+  return set as ControllerSet;
 }
 
 function choice<T extends string>(
@@ -133,7 +148,11 @@ function printRobustness(r: RobustnessResult, wall: number): void {
   const s = r.settings;
   const out: string[] = [];
   out.push(
-    `robustness: stand ${r.stand}, walk ${r.walk}; ${s.seeds} seeds × ${s.minutes} min, switches every ${s.minIntervalSeconds}–${s.maxIntervalSeconds} s; incoming ${s.switching.incoming}, blend ${s.switching.blendSeconds} s`,
+    `robustness: stand ${r.stand}, walk ${r.walk}${Object.entries(r.turning)
+      .map(([side, label]) => `, ${side} ${label}`)
+      .join(
+        '',
+      )}; ${s.seeds} seeds × ${s.minutes} min, switches every ${s.minIntervalSeconds}–${s.maxIntervalSeconds} s; incoming ${s.switching.incoming}, blend ${s.switching.blendSeconds} s`,
   );
   out.push(
     `${'seed'.padStart(5)} ${'switches'.padStart(8)} ${'falls'.padStart(5)} ${'interlocks'.padStart(10)} ${'rel.speed'.padStart(9)} ${'min'.padStart(5)} ${'regained'.padStart(9)}  end`,
@@ -174,6 +193,8 @@ export async function run(argv: string[]): Promise<number> {
       {
         stand: { type: 'string' },
         walk: { type: 'string' },
+        'turn-left': { type: 'string' },
+        'turn-right': { type: 'string' },
         'stand-substrate': { type: 'string' },
         'walk-substrate': { type: 'string' },
         'stand-activations': { type: 'string' },
@@ -218,10 +239,11 @@ export async function run(argv: string[]): Promise<number> {
     if (kind !== 'responsiveness')
       only(['cycles', 'phase-seconds', 'speed', 'speed-window', 'hold', 'seed'], 'responsiveness');
     if (kind === 'responsiveness') only(['seeds', 'first-seed'], 'robustness or course');
+    if (kind === 'responsiveness') only(['turn-left', 'turn-right'], 'robustness or course');
     if (kind === 'course') {
-      return runCourseCommand(values, (role) =>
-        loadSpec(role, { ...values, [role]: values[role] ?? BUNDLED_GENOMES[role] }),
-      );
+      const withBundled: Values = { ...values };
+      for (const [role, path] of Object.entries(BUNDLED_GENOMES)) withBundled[role] ??= path;
+      return runCourseCommand(values, loadControllers(withBundled));
     }
     choice('recurrent', values.recurrent, ['flush', 'keep'] as const);
     choice('heading', values.heading, ['world', 'takeover'] as const);
@@ -229,10 +251,10 @@ export async function run(argv: string[]): Promise<number> {
       incoming: choice('incoming', values.incoming, ['reset', 'carry'] as const) ?? 'reset',
       blendSeconds: numberArg('blend', values.blend, 0, 0, 10),
     };
-    const pair: ControllerPair = { stand: loadSpec('stand', values), walk: loadSpec('walk', values) };
+    const controllers = loadControllers(values);
     const started = performance.now();
     if (kind === 'responsiveness') {
-      const r = runResponsiveness(pair, {
+      const r = runResponsiveness(controllers, {
         switching,
         cycles: intArg('cycles', values.cycles, 10, 1, 1000),
         phaseSeconds: numberArg('phase-seconds', values['phase-seconds'], 5, 0.1, 600),
@@ -248,7 +270,7 @@ export async function run(argv: string[]): Promise<number> {
     }
     const seeds = intArg('seeds', values.seeds, 10, 1, 10_000);
     const r = runRobustness(
-      pair,
+      controllers,
       {
         switching,
         seeds,

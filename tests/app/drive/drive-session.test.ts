@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { chooseSlot, loadBundledChampions, scriptedFill, SLOT_NAMES } from '../../../src/app/drive/champion-slots';
+import {
+  chooseSlot,
+  loadBundledChampions,
+  scriptedFill,
+  SLOT_NAMES,
+  slotSpec,
+} from '../../../src/app/drive/champion-slots';
 import { DriveSession } from '../../../src/app/drive/drive-session';
 import type { Controller } from '../../../src/sim/controller';
 
@@ -89,7 +95,7 @@ describe('loadBundledChampions', () => {
         ? new Response('nope', { status: 404 })
         : new Response('<!doctype html><html></html>', { status: 200 })) as unknown as typeof fetch;
     const r = await loadBundledChampions('./', fetcher);
-    for (const slot of SLOT_NAMES) expect(r.fills[slot].origin).toBe(slot === 'steer' ? 'empty' : 'scripted');
+    for (const slot of SLOT_NAMES) expect(r.fills[slot].origin).toBe(slotSpec(slot).standIn ? 'scripted' : 'empty');
     expect(r.notes).toHaveLength(2);
     expect(r.notes.join('\n')).toMatch(/HTTP 404/);
   });
@@ -146,5 +152,17 @@ describe('DriveSession turning', () => {
     expect(chooseSlot(s.allFills, 'stand', null)).toBe('stand');
     s.setController('steer');
     expect(s.controllerName).toBe('steer');
+  });
+
+  it('a turning slot serves walking with its turn held, after steer and before the walker', () => {
+    const left = countingFill('L');
+    const s = new DriveSession({}, 'stand');
+    s.assign('turn-left', left.fill);
+    expect(chooseSlot(s.allFills, 'walk', 'left')).toBe('turn-left');
+    expect(chooseSlot(s.allFills, 'walk', 'right')).toBe('walk'); // no turn-right genome: the walker turns by command
+    expect(chooseSlot(s.allFills, 'walk', null)).toBe('walk');
+    expect(chooseSlot(s.allFills, 'stand', 'left')).toBe('stand');
+    s.assign('steer', countingFill('S').fill);
+    expect(chooseSlot(s.allFills, 'walk', 'left')).toBe('steer');
   });
 });
