@@ -12,5 +12,7 @@ export default defineConfig({
     environment: 'node',
     testTimeout: 120_000,
     hookTimeout: 120_000,
+    // The CLI built once for the tests that start it (tests/setup/cli-bundle.ts).
+    globalSetup: ['tests/setup/cli-bundle.ts'],
   },
 });

@@ -11,14 +11,24 @@ import { THESIS_WALKER_CONTROLLER_SETTINGS } from '../../src/core/hyperneat/cont
 import { THESIS_SUBSTRATE } from '../../src/core/hyperneat/substrate';
 import { recipeOverrides, recipeStages } from '../../src/evolution/recipes';
 import { defaultRunSettings } from '../../src/evolution/run-settings';
+import { CLI_MAIN, cliCommand } from '../fixtures/cli/cli-command';
 
 const ROOT = new URL('../..', import.meta.url).pathname;
-const TSX = join(ROOT, 'node_modules/.bin/tsx');
-const MAIN = join(ROOT, 'src/cli/main.ts');
+/** `npm run cli` exactly: the tsx binary on src/cli/main.ts (the other calls run the test bundle). */
+const SHIPPED_TSX = join(ROOT, 'node_modules/.bin/tsx');
 let dir = '';
 
-function cli(...args: string[]): { status: number | null; stdout: string; stderr: string } {
-  const r = spawnSync(TSX, [MAIN, ...args], { cwd: dir, encoding: 'utf8', timeout: 120_000 });
+type Result = { status: number | null; stdout: string; stderr: string };
+
+function cli(...args: string[]): Result {
+  const c = cliCommand(args);
+  const r = spawnSync(c.file, c.args, { cwd: dir, encoding: 'utf8', timeout: 120_000 });
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+/** The CLI as package.json's "cli" script starts it. */
+function shippedCli(...args: string[]): Result {
+  const r = spawnSync(SHIPPED_TSX, [CLI_MAIN, ...args], { cwd: dir, encoding: 'utf8', timeout: 120_000 });
   return { status: r.status, stdout: r.stdout, stderr: r.stderr };
 }
 
@@ -85,7 +95,8 @@ describe('train: bad arguments stop before any work', () => {
 
 describe('train and replay, end to end', () => {
   it('writes champion, checkpoint and log; resumes; refuses a checkpoint of another task', () => {
-    const r = cli(
+    // The first run through the shipped entry (tsx), so that what users start stays covered.
+    const r = shippedCli(
       'train',
       '--task',
       'walk',
@@ -141,9 +152,8 @@ describe('train and replay, end to end', () => {
     expect(resumed.status).toBe(0);
     expect(readFileSync(join(dir, 'w.log.jsonl'), 'utf8').trim().split('\n')).toHaveLength(2);
 
-    const replay = JSON.parse(
-      execFileSync(TSX, [MAIN, 'replay', 'w.json', '--seconds', '0.5', '--json'], { cwd: dir, encoding: 'utf8' }),
-    );
+    const replayCommand = cliCommand(['replay', 'w.json', '--seconds', '0.5', '--json']);
+    const replay = JSON.parse(execFileSync(replayCommand.file, replayCommand.args, { cwd: dir, encoding: 'utf8' }));
     for (const key of [
       'distance_z',
       'distance_z_at_15s',

@@ -6,16 +6,11 @@ import { type ChildProcess, spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { pathToFileURL } from 'node:url';
 import { Redis } from 'ioredis';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { cliCommand } from '../fixtures/cli/cli-command';
 import { WorkerProcess } from '../fixtures/redis/queue-worker-process';
 import { RedisServer } from '../fixtures/redis/redis-server';
-
-const ROOT = new URL('../..', import.meta.url).pathname;
-const MAIN = join(ROOT, 'src/cli/main.ts');
-// tsx's loader by path: the commands run in a temporary directory, where 'tsx' would not resolve.
-const TSX = pathToFileURL(join(ROOT, 'node_modules/tsx/dist/loader.mjs')).href;
 // Short locks and heartbeats, so that a dead trainer's run expires within seconds.
 const TIMING = JSON.stringify({ lockMs: 3000, stalledIntervalMs: 500, heartbeatMs: 500, aliveTtlMs: 2000 });
 const RUN = ['--task', 'stand', '--population', '8', '--generations', '3', '--settings', 'tiny.json'];
@@ -24,9 +19,10 @@ let dir = '';
 let redis: RedisServer;
 let worker: WorkerProcess;
 
-/** The CLI as node + the tsx loader, so that the pid is the command itself (a signal reaches it). */
+/** The CLI with the command itself as the child (a signal reaches it). */
 function start(...args: string[]): ChildProcess {
-  return spawn(process.execPath, ['--import', TSX, MAIN, ...args], {
+  const c = cliCommand(args);
+  return spawn(c.file, c.args, {
     cwd: dir,
     env: { ...process.env, SPIDER_QUEUE_TIMING: TIMING },
     stdio: ['ignore', 'pipe', 'pipe'],
@@ -34,7 +30,8 @@ function start(...args: string[]): ChildProcess {
 }
 
 function cli(...args: string[]): { status: number | null; stderr: string } {
-  const r = spawnSync(process.execPath, ['--import', TSX, MAIN, ...args], {
+  const c = cliCommand(args);
+  const r = spawnSync(c.file, c.args, {
     cwd: dir,
     encoding: 'utf8',
     timeout: 120_000,

@@ -8,15 +8,14 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { parseGenomeFile } from '../../src/evolution/genome-files';
+import { cliCommand } from '../fixtures/cli/cli-command';
 
-const ROOT = new URL('../..', import.meta.url).pathname;
-const TSX = join(ROOT, 'node_modules/.bin/tsx');
-const MAIN = join(ROOT, 'src/cli/main.ts');
 const SLOW = 600_000; // a limit for a loaded machine, not a timed assertion
 let dir = '';
 
 function cli(...args: string[]): { status: number | null; stdout: string; stderr: string } {
-  const r = spawnSync(TSX, [MAIN, ...args], { cwd: dir, encoding: 'utf8', timeout: SLOW });
+  const c = cliCommand(args);
+  const r = spawnSync(c.file, c.args, { cwd: dir, encoding: 'utf8', timeout: SLOW });
   return { status: r.status, stdout: r.stdout, stderr: r.stderr };
 }
 const LOW_BAR = JSON.stringify({ distance15: -1000, ratio: -1000, sidewaysFraction: 1000, seconds: 15 });
