@@ -147,6 +147,7 @@ async function start(): Promise<void> {
         switches: drive.session.switches.length,
         notes: [...drive.notes],
         experiment: drive.experiment(),
+        course: drive.course(),
       },
       genome: g
         ? {
@@ -176,6 +177,10 @@ async function start(): Promise<void> {
       runExperiment: (cycles) => {
         modes.set('drive');
         drive.runExperiment(cycles);
+      },
+      runCourse: (name) => {
+        modes.set('drive');
+        drive.runCourse(name);
       },
       genomeText: () => genome.value?.text ?? null,
       shareLink: () => evolve.shareLink(),

@@ -25,6 +25,7 @@ import { attachSwitcher } from '../controllers/episode-switcher';
 import { wrapAngle } from '../core/math/angles';
 import { DEFAULT_HEADING_COMMANDER, HeadingCommander, type Turn } from './heading-commander';
 import { IDLE } from '../controllers/scripted-controllers';
+import type { ControllerSwitcher } from '../controllers/switcher';
 
 export interface CourseOptions {
   /** The pilot holds no turn while the bearing is within this many degrees of the heading. */
@@ -62,107 +63,170 @@ interface OpenTurn {
   goal: number;
 }
 
+/**
+ * One seed of the course, stepped like an Episode (the app runs one live: src/app/drive): the
+ * pilot's command before each control step, the measures after it.
+ */
+export class CourseRun {
+  readonly episode: Episode;
+  readonly switcher: ControllerSwitcher<Driver>;
+  readonly line: Float64Array;
+  /** The waypoint the pilot is heading for (= waypoints.length once finished). */
+  next = 0;
+  private readonly deadband: number;
+  private readonly dt: number;
+  private readonly commander = new HeadingCommander(DEFAULT_HEADING_COMMANDER);
+  private readonly interlocks: InterlockDetector;
+  private readonly legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
+  private readonly vital: Uint8Array;
+  private readonly p: Vec3Out = { x: 0, y: 0, z: 0 };
+  private maxPathError = 0;
+  private path = 0;
+  private lastX = 0;
+  private lastZ = 0;
+  private finishedAt = -1;
+  private scoredStarted = false;
+  private open: OpenTurn | null = null;
+  private readonly turnSeconds: number[] = [];
+  private turnsUnfinished = 0;
+  /** Set when a step returned false: the run is over. */
+  private ended = false;
+
+  constructor(
+    readonly course: Course,
+    private readonly specs: ControllerSet,
+    readonly seed: number,
+    private readonly options: CourseOptions = {},
+  ) {
+    this.deadband = (options.deadbandDegrees ?? 10) * DEG;
+    this.episode = new Episode(IDLE, { task: 'walk' }, seed, {
+      seconds: course.timeLimitSeconds,
+      ignoreTaskStop: true,
+    });
+    this.dt = this.episode.dt;
+    this.switcher = attachSwitcher(this.episode, driverSpecs(specs) as Record<Driver, ControllerSpec>, 'walk');
+    this.interlocks = new InterlockDetector(Math.round((options.interlockSeconds ?? 0.5) / this.dt));
+    this.vital = new Uint8Array(Math.round(course.timeLimitSeconds / this.dt) + 1);
+    this.line = coursePolyline(course);
+  }
+
+  get done(): boolean {
+    return this.episode.done;
+  }
+  get finished(): boolean {
+    return this.finishedAt >= 0;
+  }
+
+  /** Advances one control step (preparation steps included); false once the run is over. */
+  step(): boolean {
+    const episode = this.episode;
+    if (this.ended || episode.done) return this.end();
+    if (episode.phase === 'scored') this.pilot();
+    if (!episode.step()) return this.end();
+    if (episode.phase !== 'scored') return true;
+    const spider = episode.spider;
+    const p = this.p;
+    spider.sternumPosition(p);
+    this.path += Math.hypot(p.x - this.lastX, p.z - this.lastZ);
+    this.lastX = p.x;
+    this.lastZ = p.z;
+    this.vital[episode.scoredStepCount - 1] = spider.vitalContact() ? 1 : 0;
+    spider.readLegLegContacts(this.legLeg);
+    this.interlocks.step(this.legLeg);
+    if (this.finishedAt < 0) this.followCourse();
+    return episode.done ? this.end() : true;
+  }
+
+  /** Runs to the end of the course or the time limit. */
+  run(): this {
+    while (this.step());
+    return this;
+  }
+
+  /** The figures so far (final once done). */
+  result(): CourseSeedResult {
+    const episode = this.episode;
+    const merge = Math.round((this.options.fallMergeSeconds ?? 0.5) / this.dt);
+    const falls = findFalls(this.vital, 0, episode.scoredStepCount, merge).length;
+    const seconds = this.finishedAt >= 0 ? this.finishedAt : episode.scoredTime;
+    return {
+      seed: this.seed,
+      finished: this.finishedAt >= 0,
+      waypointsReached: this.next,
+      seconds,
+      falls,
+      interlocks: this.interlocks.events.length,
+      maxPathError: this.maxPathError,
+      turnSeconds: [...this.turnSeconds],
+      // A turn still open when the run is over never got there.
+      turnsUnfinished: this.turnsUnfinished + (this.open && this.ended ? 1 : 0),
+      speed: seconds > 0 ? this.path / seconds : 0,
+    };
+  }
+
+  private end(): false {
+    this.ended = true;
+    return false;
+  }
+
+  /** The path error, and the next waypoint once reached (the last one stands the spider and ends the run). */
+  private followCourse(): void {
+    const p = this.p;
+    this.maxPathError = Math.max(this.maxPathError, distanceToPolyline(this.line, p.x, p.z));
+    const [wx, wz] = this.course.waypoints[this.next]!;
+    if (Math.hypot(wx - p.x, wz - p.z) > this.course.reachRadius) return;
+    if (this.open) {
+      this.turnsUnfinished++;
+      this.open = null;
+    }
+    this.next++;
+    if (this.next === this.course.waypoints.length) {
+      this.finishedAt = this.episode.scoredTime;
+      this.switcher.switchTo('stand');
+      this.episode.stop('course finished');
+    }
+  }
+
+  /** The pilot: ← / → held while the next waypoint's bearing is off the heading; the turn timer. */
+  private pilot(): void {
+    const episode = this.episode;
+    const p = this.p;
+    episode.spider.sternumPosition(p);
+    const heading = episode.heading();
+    const t = episode.scoredTime;
+    if (!this.scoredStarted) {
+      this.scoredStarted = true;
+      this.commander.reset();
+      this.lastX = p.x;
+      this.lastZ = p.z;
+    }
+    let turn: Turn = 0;
+    if (this.finishedAt < 0) {
+      const [wx, wz] = this.course.waypoints[this.next]!;
+      const error = wrapAngle(Math.atan2(wx - p.x, wz - p.z) - heading);
+      turn = error > this.deadband ? 1 : error < -this.deadband ? -1 : 0;
+      if (this.open === null && turn !== 0 && Math.abs(error) > 45 * DEG)
+        this.open = { start: t, heading, goal: Math.min(Math.abs(error), 90 * DEG) };
+    }
+    const open = this.open;
+    if (open && Math.abs(wrapAngle(heading - open.heading)) >= open.goal - 1e-9) {
+      this.turnSeconds.push(t - open.start);
+      this.open = null;
+    }
+    // A turning controller takes the turn when there is one: a switch is a takeover, so the command restarts.
+    if (this.finishedAt < 0 && this.switcher.switchTo(driverFor(this.specs, 'walk', turn))) this.commander.reset();
+    episode.headingCommand = this.commander.update(turn, heading, this.dt);
+  }
+}
+
+/** One seed of the course, run to its end. */
 export function runCourse(
   course: Course,
   specs: ControllerSet,
   seed: number,
   options: CourseOptions = {},
 ): CourseSeedResult {
-  const deadband = (options.deadbandDegrees ?? 10) * DEG;
-  const episode = new Episode(IDLE, { task: 'walk' }, seed, {
-    seconds: course.timeLimitSeconds,
-    ignoreTaskStop: true,
-  });
-  const dt = episode.dt;
-  const switcher = attachSwitcher(episode, driverSpecs(specs) as Record<Driver, ControllerSpec>, 'walk');
-  const commander = new HeadingCommander(DEFAULT_HEADING_COMMANDER);
-  const interlocks = new InterlockDetector(Math.round((options.interlockSeconds ?? 0.5) / dt));
-  const legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
-  const vital = new Uint8Array(Math.round(course.timeLimitSeconds / dt) + 1);
-  const line = coursePolyline(course);
-  const p: Vec3Out = { x: 0, y: 0, z: 0 };
-
-  let next = 0;
-  let maxPathError = 0;
-  let path = 0;
-  let lastX = 0;
-  let lastZ = 0;
-  let finishedAt = -1;
-  let scoredStarted = false;
-  let open: OpenTurn | null = null;
-  const turnSeconds: number[] = [];
-  let turnsUnfinished = 0;
-
-  while (!episode.done) {
-    if (episode.phase === 'scored') {
-      const spider = episode.spider;
-      spider.sternumPosition(p);
-      const heading = episode.heading();
-      const t = episode.scoredTime;
-      if (!scoredStarted) {
-        scoredStarted = true;
-        commander.reset();
-        lastX = p.x;
-        lastZ = p.z;
-      }
-      let turn: Turn = 0;
-      if (finishedAt < 0) {
-        const [wx, wz] = course.waypoints[next]!;
-        const error = wrapAngle(Math.atan2(wx - p.x, wz - p.z) - heading);
-        turn = error > deadband ? 1 : error < -deadband ? -1 : 0;
-        if (open === null && turn !== 0 && Math.abs(error) > 45 * DEG)
-          open = { start: t, heading, goal: Math.min(Math.abs(error), 90 * DEG) };
-      }
-      if (open && Math.abs(wrapAngle(heading - open.heading)) >= open.goal - 1e-9) {
-        turnSeconds.push(t - open.start);
-        open = null;
-      }
-      // A turning controller takes the turn when there is one: a switch is a takeover, so the command restarts.
-      if (finishedAt < 0 && switcher.switchTo(driverFor(specs, 'walk', turn))) commander.reset();
-      episode.headingCommand = commander.update(turn, heading, dt);
-    }
-    if (!episode.step()) break;
-    if (episode.phase !== 'scored') continue;
-    const spider = episode.spider;
-    spider.sternumPosition(p);
-    path += Math.hypot(p.x - lastX, p.z - lastZ);
-    lastX = p.x;
-    lastZ = p.z;
-    vital[episode.scoredStepCount - 1] = spider.vitalContact() ? 1 : 0;
-    spider.readLegLegContacts(legLeg);
-    interlocks.step(legLeg);
-    if (finishedAt >= 0) continue;
-    maxPathError = Math.max(maxPathError, distanceToPolyline(line, p.x, p.z));
-    const [wx, wz] = course.waypoints[next]!;
-    if (Math.hypot(wx - p.x, wz - p.z) <= course.reachRadius) {
-      if (open) {
-        turnsUnfinished++;
-        open = null;
-      }
-      next++;
-      if (next === course.waypoints.length) {
-        finishedAt = episode.scoredTime;
-        switcher.switchTo('stand');
-        episode.stop('course finished');
-      }
-    }
-  }
-  if (open) turnsUnfinished++;
-  const merge = Math.round((options.fallMergeSeconds ?? 0.5) / dt);
-  const falls = findFalls(vital, 0, episode.scoredStepCount, merge).length;
-  const seconds = finishedAt >= 0 ? finishedAt : episode.scoredTime;
-  return {
-    seed,
-    finished: finishedAt >= 0,
-    waypointsReached: next,
-    seconds,
-    falls,
-    interlocks: interlocks.events.length,
-    maxPathError,
-    turnSeconds,
-    turnsUnfinished,
-    speed: seconds > 0 ? path / seconds : 0,
-  };
+  return new CourseRun(course, specs, seed, options).run().result();
 }
 
 export interface CourseResult {

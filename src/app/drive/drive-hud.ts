@@ -27,6 +27,8 @@ export interface HudSource {
   readonly commandedHeading?: number | null;
   /** The heading command (radians since the takeover). */
   readonly headingCommand: number;
+  /** A course being driven, as (x, z) pairs, drawn under the trail. */
+  readonly courseLine?: Float64Array;
 }
 
 const DEG = 180 / Math.PI;
@@ -68,6 +70,7 @@ export function createDriveHud(
   onAssign: (slot: SlotName) => void,
   onExperiment: () => void,
   onResetSlots: () => void,
+  onCourse: () => void,
 ): DriveHud {
   const root = el('section', 'hud');
   root.id = 'drive-hud';
@@ -119,7 +122,13 @@ export function createDriveHud(
   experimentButton.addEventListener('click', () => onExperiment());
   const experimentOut = el('div', 'hud-experiment-out');
   experimentOut.id = 'experiment-result';
-  experiment.append(experimentButton, experimentOut);
+  const courseButton = el('button', '', 'Drive the square course live');
+  courseButton.type = 'button';
+  courseButton.id = 'run-course';
+  courseButton.title =
+    'a pilot walks four 6-unit legs turning left with the keys’ commands (the turning slots when they hold genomes)';
+  courseButton.addEventListener('click', () => onCourse());
+  experiment.append(experimentButton, ' ', courseButton, experimentOut);
   root.append(title, controller, numbers, strip.canvas, trailRow, flashEl, notesEl, legend, assign, experiment);
   parent.appendChild(root);
 
@@ -155,7 +164,7 @@ export function createDriveHud(
       strip.draw(history, session.switches);
       const heading = session.heading();
       const commanded = session.commandedHeading ?? null;
-      trailView.draw(trail, session.time, at.x, at.z, heading, commanded);
+      trailView.draw(trail, session.time, at.x, at.z, heading, commanded, session.courseLine ?? null);
       const command = Math.round(session.headingCommand * DEG);
       const headingText = `heading ${degrees(heading)}°\nturn command ${command > 0 ? '+' : ''}${command}°${commanded === null ? '' : `\n(asked ${degrees(commanded)}°)`}`;
       if (headingText !== lastHeading) headingEl.textContent = lastHeading = headingText;

@@ -21,6 +21,7 @@ import { createTouchPad } from './drive-touch';
 import { createDriveHud, type DriveHud } from './drive-hud';
 import { DriveSession } from './drive-session';
 import { describeResponsiveness, ExperimentSession } from './experiment-session';
+import { CourseSession, describeCourse } from './course-session';
 
 /** Where slot assignments are kept between visits (the app's IndexedDB store). */
 export interface SlotStore {
@@ -48,6 +49,10 @@ export interface DriveMode {
   runExperiment(cycles?: number): void;
   /** The live experiment's state, or null when none ran. */
   experiment(): { running: boolean; progress: number; lines: string[] } | null;
+  /** A pilot drives a built-in course live (default the square) with the slots' controllers. */
+  runCourse(name?: string): void;
+  /** The live course's state, or null when none ran. */
+  course(): { running: boolean; reached: number; waypoints: number; lines: string[] } | null;
   readonly notes: readonly string[];
 }
 
@@ -78,13 +83,24 @@ export function createDriveMode(
     return message!;
   };
   let experiment: ExperimentSession | null = null;
+  let course: CourseSession | null = null;
   let reported = false;
+  /** The live show on screen now (the experiment or the course), or null while driving. */
+  const showing = (): ExperimentSession | CourseSession | null =>
+    experiment && core.current === experiment ? experiment : course && core.current === course ? course : null;
   const runExperiment = (cycles = 10): void => {
     experiment = new ExperimentSession(session.allFills, { cycles }); // a slot fill is a controller spec
     reported = false;
     core.setSession(experiment, 'drive');
     core.play();
     say('Experiment: walk and stand alternate every 5 s; press any drive key to go back to driving.');
+  };
+  const runCourse = (name = 'square'): void => {
+    course = new CourseSession(session.allFills, name);
+    reported = false;
+    core.setSession(course, 'drive');
+    core.play();
+    say(`Course ${name}: a pilot holds ↑ and ← / → like the keys; press any drive key to go back to driving.`);
   };
   const resetSlots = (): void => {
     for (const slot of SLOT_NAMES) {
@@ -102,6 +118,7 @@ export function createDriveMode(
     (slot) => assignSelected(slot),
     () => runExperiment(),
     () => resetSlots(),
+    () => runCourse(),
   );
   hud.setNotes(champions.notes);
   genome.onChange((g) => hud.setAssignable(g ? g.source : null));
@@ -125,8 +142,8 @@ export function createDriveMode(
   const press = (action: DriveAction): void => {
     const side = turnSide(action);
     if (side !== null && !turns.includes(side)) turns.push(side);
-    if (experiment && core.current === experiment) {
-      core.setSession(session, 'drive'); // any key ends the experiment's show
+    if (showing()) {
+      core.setSession(session, 'drive'); // any key ends the experiment's or the course's show
       core.play();
       setTurn();
       return;
@@ -156,14 +173,17 @@ export function createDriveMode(
       touch.show(on);
     },
     update(speed, wallDt) {
-      const showing = experiment && core.current === experiment ? experiment : null;
-      hud.update(showing ?? session, speed, wallDt);
-      if (showing && !reported) {
-        const r = showing.result;
+      const show = showing();
+      hud.update(show ?? session, speed, wallDt);
+      if (show instanceof ExperimentSession && !reported) {
+        const r = show.result;
         if (r) {
           reported = true;
           hud.setExperiment(describeResponsiveness(r));
-        } else hud.setExperiment([`experiment running: ${(showing.progress * 100).toFixed(0)} %`]);
+        } else hud.setExperiment([`experiment running: ${(show.progress * 100).toFixed(0)} %`]);
+      } else if (show instanceof CourseSession && !reported) {
+        reported = show.done;
+        hud.setExperiment(describeCourse(show));
       }
     },
     async restoreSlots(s) {
@@ -187,6 +207,16 @@ export function createDriveMode(
       if (!experiment) return null;
       const r = experiment.result;
       return { running: r === null, progress: experiment.progress, lines: r ? describeResponsiveness(r) : [] };
+    },
+    runCourse,
+    course() {
+      if (!course) return null;
+      return {
+        running: !course.done,
+        reached: course.reached,
+        waypoints: course.course.waypoints.length,
+        lines: describeCourse(course),
+      };
     },
     assignSelected,
     get message() {

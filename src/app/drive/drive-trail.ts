@@ -2,14 +2,26 @@
  * The drive HUD's top-down trail on a small 2D canvas: the path over the last minute, centred on
  * the spider, seen from above with the spawn heading (+z) up — so the spider's left (+x) is drawn
  * on the left — an arrow for the way the body faces and a dashed line for the heading it is asked
- * for while a turn is commanded. The scale grows to keep the whole path in view.
+ * for while a turn is commanded; under it, a course's line when one is being driven. The scale
+ * grows to keep the whole path (and the course) in view.
  */
 import type { TrailHistory } from './trail-history';
 
 export interface TrailView {
   readonly canvas: HTMLCanvasElement;
-  /** `heading` and `commanded` in radians (counter-clockwise seen from above); commanded null: none. */
-  draw(trail: TrailHistory, now: number, x: number, z: number, heading: number, commanded: number | null): void;
+  /**
+   * `heading` and `commanded` in radians (counter-clockwise seen from above); commanded null: none.
+   * `course`: a course line as (x, z) pairs, or null.
+   */
+  draw(
+    trail: TrailHistory,
+    now: number,
+    x: number,
+    z: number,
+    heading: number,
+    commanded: number | null,
+    course?: Float64Array | null,
+  ): void;
 }
 
 /** Half the span of ground the view shows at least (units). */
@@ -30,11 +42,14 @@ export function createTrailView(size = 96): TrailView {
 
   return {
     canvas,
-    draw(trail, now, x0, z0, heading, commanded) {
+    draw(trail, now, x0, z0, heading, commanded, course = null) {
       let half = MIN_HALF;
       trail.forEach(now, (x, z) => {
         half = Math.max(half, Math.abs(x - x0) * 1.1, Math.abs(z - z0) * 1.1);
       });
+      if (course)
+        for (let i = 0; i < course.length; i += 2)
+          half = Math.max(half, Math.abs(course[i]! - x0) * 1.1, Math.abs(course[i + 1]! - z0) * 1.1);
       const k = (c - 4) / half;
       // Seen from above with +z up, +x (the spider's left) is on the left of the picture.
       const px = (x: number): number => c - (x - x0) * k;
@@ -56,6 +71,16 @@ export function createTrailView(size = 96): TrailView {
         g.lineTo(size, py(v));
       }
       g.stroke();
+      if (course && course.length >= 4) {
+        g.strokeStyle = 'rgb(46 125 50 / 0.8)';
+        g.lineWidth = 2;
+        g.setLineDash([4, 2]);
+        g.beginPath();
+        g.moveTo(px(course[0]!), py(course[1]!));
+        for (let i = 2; i < course.length; i += 2) g.lineTo(px(course[i]!), py(course[i + 1]!));
+        g.stroke();
+        g.setLineDash([]);
+      }
       g.strokeStyle = '#1c4f82';
       g.lineWidth = 1.5;
       g.beginPath();
