@@ -40,6 +40,8 @@ export interface ExtraState {
     notes: string[];
     /** The live switching experiment (null before one ran). */
     experiment: { running: boolean; progress: number; lines: string[] } | null;
+    /** The live course (null before one ran): waypoints reached of all, and the HUD's lines. */
+    course: { running: boolean; reached: number; waypoints: number; lines: string[] } | null;
   };
   /** The selected genome (substrate view, download, share), or null. */
   genome: { id: number; source: string; connections: number; shownConnections: string | null } | null;
@@ -80,6 +82,8 @@ export interface HookExtras {
   championFile(): string | null;
   /** Starts the live switching experiment in drive mode (cycles: walk+stand pairs). */
   runExperiment(cycles?: number): void;
+  /** Starts the live course in drive mode (a built-in course's name, default the square). */
+  runCourse(name?: string): void;
   /** The selected genome's canonical file text and share link (null when none). */
   genomeText(): string | null;
   shareLink(): string | null;
@@ -109,6 +113,7 @@ export interface SpiderHook {
   setQuality(name: string): HookState;
   substrateView(): SubstrateProbe | null;
   runExperiment(cycles?: number): HookState;
+  runCourse(name?: string): HookState;
   /** Frame work time and frame interval statistics (last ≤ 600 frames) and the real-time factor. */
   perf(): PerfState;
   /** Forgets the frame statistics so far (a benchmark's window starts now). */
@@ -177,6 +182,11 @@ export function createTestHook(
     runExperiment(cycles) {
       if (!extras) missing('runExperiment');
       extras.runExperiment(cycles);
+      return state();
+    },
+    runCourse(name) {
+      if (!extras) missing('runCourse');
+      extras.runCourse(name);
       return state();
     },
     genomeText: () => (extras ? extras.genomeText() : null),
