@@ -66,6 +66,10 @@ export interface EvolutionRequest {
   recipe?: Recipe;
   /** Stop at the first walker (walk only; default false here, though the form's default is on). */
   untilWalker?: boolean;
+  /** As the form's method, search and SUPG choices (default hyperneat, objective, off). */
+  method?: 'hyperneat' | 'es-hyperneat';
+  search?: 'objective' | 'novelty' | 'novelty+objective';
+  supg?: boolean;
 }
 
 /** The parts of the app beyond AppCore the hook can drive (main.ts wires them). */

@@ -6,14 +6,15 @@
  */
 import type { Controller } from '../sim/controller';
 import type { GenomeFile } from '../core/genome-io/genome-file';
-import { decoderFor, type DecoderSpec } from '../core/hyperneat/network-decoder';
+import type { RebuildSpec } from '../core/hyperneat/genome-network';
+import { decoderFor } from '../core/hyperneat/network-decoder';
 import type { NetworkControllerSettings } from '../core/hyperneat/controller-settings';
 import type { Substrate } from '../core/hyperneat/substrate';
 import type { GenomeData } from '../core/neat/genome-types';
 import { connectionCount } from '../core/network/network-data';
 import type { JointRanges } from '../sim/actuators';
 import { DEFAULT_SENSOR_SETTINGS, type SensorSettings } from '../sim/sensors';
-import { spiderNetworkController } from './network-controller';
+import { decodedController } from './genome-controller';
 
 export interface ControllerSpec {
   /** What it is, for reports and read-outs: 'rest-pose', 'sine-gait', a file name. */
@@ -36,13 +37,14 @@ export function genomeSpec(
   substrate: Substrate,
   controller: Partial<NetworkControllerSettings>,
   sensors?: SensorSettings,
-  method: DecoderSpec = {},
+  method: RebuildSpec = {},
 ): GenomeSpec {
-  const network = decoderFor(substrate, method).decode(genome);
+  // SUPG patterns tabled at the spider's default control step (what drive mode and experiments run).
+  const decoded = decodedController(decoderFor(substrate, method), genome, method, controller);
   return {
     label,
-    connections: connectionCount(network),
-    create: () => spiderNetworkController(network, controller),
+    connections: connectionCount(decoded.network),
+    create: decoded.create,
     ...(sensors ? { sensors } : {}),
   };
 }
@@ -50,11 +52,11 @@ export function genomeSpec(
 /** A genome file's controller: its settings (with overrides), and its sensors when it records them. */
 export function genomeFileSpec(
   label: string,
-  file: Pick<GenomeFile, 'genome' | 'substrate' | 'controller' | 'sensors' | 'method' | 'esHyperneat'>,
+  file: Pick<GenomeFile, 'genome' | 'substrate' | 'controller' | 'sensors' | 'method' | 'esHyperneat' | 'supg'>,
   overrides: Partial<NetworkControllerSettings> = {},
 ): GenomeSpec {
   // A file's sensors (when it records them) fill in the defaults it was evolved with.
   const sensors = file.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...file.sensors } : undefined;
-  // Rebuilt with the method the file records (absent: the fixed substrate).
+  // Rebuilt with the method and SUPGs the file records (absent: the fixed substrate, none).
   return genomeSpec(label, file.genome, file.substrate, { ...file.controller, ...overrides }, sensors, file);
 }

@@ -20,6 +20,8 @@ export function championFileText(champion: Champion, settings: RunSettings, prov
       ...(Object.keys(settings.sensors).length > 0 ? { sensors: settings.sensors } : {}),
       // Only for ES-HyperNEAT: a HyperNEAT run's files stay as they were.
       ...(settings.method === 'es-hyperneat' ? { method: settings.method, esHyperneat: settings.esHyperneat } : {}),
+      // Only with SUPGs, likewise.
+      ...(settings.supg !== undefined ? { supg: settings.supg } : {}),
       task: settings.task as unknown as Record<string, unknown>,
       neat: settings.neat as unknown as Record<string, unknown>,
       seed: settings.seed,

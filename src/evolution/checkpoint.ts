@@ -75,7 +75,8 @@ export function restoreCheckpoint(text: string, file = 'checkpoint'): EvolutionR
   if (population.evaluated) throw new Error(`${file}: saved mid-generation (the generation was scored but not bred)`);
   // Every genome must decode to finite weights, as a genome file's must.
   const undecodable = population.genomes.flatMap((g, i) =>
-    decodingProblems(g, settings.substrate, `population.genomes[${i}]`),
+    // decoded as the run decodes (a SUPG run's CPPNs have the time input)
+    decodingProblems(g, settings.substrate, `population.genomes[${i}]`, settings),
   );
   if (undecodable.length > 0) throw new Error(`${file}:\n  ${undecodable.join('\n  ')}`);
   if (env.data.history.length !== population.generation) {

@@ -8,7 +8,8 @@
 import { decoderFor } from '../core/hyperneat/network-decoder';
 import { evaluationSeed } from '../core/rng/rng';
 import { SELF, type EpisodeOptions, type LeadIn, type LeadInOptions } from '../sim/episode';
-import { spiderNetworkController } from '../controllers/network-controller';
+import { decodedController } from '../controllers/genome-controller';
+import { resolveSpiderOptions } from '../sim/physics/options';
 import type { TaskSettings } from '../sim/tasks/registry';
 import { SCRIPTED_CONTROLLERS } from '../controllers/scripted-controllers';
 import type { LeadInSegmentSettings, LeadInSettings, RunSettings } from './run-settings';
@@ -30,7 +31,7 @@ export interface PreparedEpisodes {
 
 export function prepareEpisodes(settings: EpisodeSettings): PreparedEpisodes {
   const lead = settings.evaluation.leadIn;
-  return { settings, leadIn: lead ? leadInOptions(lead) : null };
+  return { settings, leadIn: lead ? leadInOptions(lead, resolveSpiderOptions(settings.spider).controlDt) : null };
 }
 
 /** Which episode: trial `trial` of a genome evaluated in `job.generation`, or an explicit seed. */
@@ -59,19 +60,21 @@ export function episodeSetup(prep: PreparedEpisodes, at: EpisodeAt): EpisodeSetu
   };
 }
 
-function leadInOptions(lead: LeadInSettings): LeadIn {
-  return Array.isArray(lead) ? lead.map(leadInSegment) : leadInSegment(lead as LeadInSegmentSettings);
+function leadInOptions(lead: LeadInSettings, controlDt: number): LeadIn {
+  return Array.isArray(lead)
+    ? lead.map((l) => leadInSegment(l, controlDt))
+    : leadInSegment(lead as LeadInSegmentSettings, controlDt);
 }
 
-function leadInSegment(lead: LeadInSegmentSettings): LeadInOptions {
+function leadInSegment(lead: LeadInSegmentSettings, controlDt: number): LeadInOptions {
   const seconds = { min: lead.minSeconds, max: lead.maxSeconds };
   const c = lead.controller;
   if (c === 'self') return { controller: SELF, seconds };
   if (typeof c === 'string') return { controller: SCRIPTED_CONTROLLERS[c].create, seconds };
   // One controller serves every episode: the episode resets it when its lead-in begins.
   const file = c.genomeFile;
-  // Rebuilt with the method the file records (absent: the fixed substrate).
-  const network = decoderFor(file.substrate, file).decode(file.genome);
+  // Rebuilt with the method and SUPGs the file records (absent: the fixed substrate, none).
+  const controller = decodedController(decoderFor(file.substrate, file), file.genome, file, file.controller, controlDt);
   // A file without sensor settings was evolved with the defaults, whatever this run uses.
-  return { controller: spiderNetworkController(network, file.controller), seconds, sensors: file.sensors ?? {} };
+  return { controller: controller.create(), seconds, sensors: file.sensors ?? {} };
 }

@@ -6,10 +6,11 @@
  * lead-in's length, drawn by the episode from that seed).
  */
 import { decoderFor, type NetworkDecoder } from '../core/hyperneat/network-decoder';
-import { spiderNetworkController } from '../controllers/network-controller';
+import { decodedController } from '../controllers/genome-controller';
 import { connectionCount } from '../core/network/network-data';
 import type { GenomeData } from '../core/neat/genome-types';
 import { runEpisode, type EpisodeEnd, type EpisodeSummary } from '../sim/episode';
+import { resolveSpiderOptions } from '../sim/physics/options';
 import { createTask } from '../sim/tasks/registry';
 import { episodeSetup, prepareEpisodes, type PreparedEpisodes } from './episode-setup';
 import { parseRunSettings, type RunSettings } from './run-settings';
@@ -47,6 +48,8 @@ export interface PreparedEvaluation {
   settings: RunSettings;
   /** The run's method: the fixed substrate or ES-HyperNEAT. */
   decoder: NetworkDecoder;
+  /** The episodes' control step (SUPG patterns are tabled at it). */
+  controlDt: number;
   /** The episodes' settings, with the lead-in made once (a genome file's network decoded here). */
   episodes: PreparedEpisodes;
   /** The task's worst fitness, which a trial with a non-finite fitness counts as. */
@@ -57,6 +60,7 @@ export function prepareEvaluation(settings: RunSettings): PreparedEvaluation {
   return {
     settings,
     decoder: decoderFor(settings.substrate, settings),
+    controlDt: resolveSpiderOptions(settings.spider).controlDt,
     episodes: prepareEpisodes(settings),
     worstFitness: createTask(settings.task).worstFitness,
   };
@@ -64,8 +68,10 @@ export function prepareEvaluation(settings: RunSettings): PreparedEvaluation {
 
 export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): GenomeEvaluation {
   const { settings, decoder } = prep;
-  const network = decoder.decode(job.genome);
-  const controller = spiderNetworkController(network, settings.controller);
+  // With SUPGs (settings.supg) the controller carries the painted patterns (docs/supg.md).
+  const decoded = decodedController(decoder, job.genome, settings, settings.controller, prep.controlDt);
+  const network = decoded.network;
+  const controller = decoded.create();
   const trials: TrialOutcome[] = [];
   const recordBehaviour = settings.novelty?.behaviour ?? null;
   const behaviours: Float64Array[] = [];

@@ -79,7 +79,7 @@ export class EvolutionRun {
 
   static create(settings: RunSettings): EvolutionRun {
     const s = parseRunSettings(settings);
-    const population = Population.create(s.neat, cppnGenomeInit(s.substrate), new Rng(s.seed));
+    const population = Population.create(s.neat, cppnGenomeInit(s.substrate, s), new Rng(s.seed));
     return new EvolutionRun(s, population, [], NoveltySearch.create(s));
   }
 

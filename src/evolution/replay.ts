@@ -5,18 +5,20 @@
  * the controller really does for that long. The episode is built where the evaluator builds its
  * own (episode-setup.ts); a file does not record a run's perturbation or lead-in, so none is run.
  */
-import { spiderControllerFromGenome } from '../controllers/network-controller';
+import { decodedController } from '../controllers/genome-controller';
 import type { NetworkControllerSettings } from '../core/hyperneat/controller-settings';
-import { decoderFor, type DecoderSpec } from '../core/hyperneat/network-decoder';
+import type { RebuildSpec } from '../core/hyperneat/genome-network';
+import { decoderFor } from '../core/hyperneat/network-decoder';
 import type { Substrate } from '../core/hyperneat/substrate';
 import type { GenomeData } from '../core/neat/genome-types';
 import type { StoredSensorSettings } from '../core/genome-io/genome-file';
 import { runEpisode, type EpisodeOptions, type EpisodeResult } from '../sim/episode';
+import { resolveSpiderOptions } from '../sim/physics/options';
 import { taskSettings, type TaskName } from '../sim/tasks/registry';
 import { episodeSetup, prepareEpisodes } from './episode-setup';
 
-/** `method` and `esHyperneat`: how a genome file says to rebuild its controller (absent: hyperneat). */
-export interface ReplayInput extends DecoderSpec {
+/** `method`, `esHyperneat`, `supg`: how a genome file says to rebuild its controller (absent: hyperneat, no SUPGs). */
+export interface ReplayInput extends RebuildSpec {
   genome: GenomeData;
   substrate: Substrate;
   controller: NetworkControllerSettings;
@@ -37,7 +39,14 @@ export function replayGenome(input: ReplayInput, seconds: number, options: Episo
     evaluation: { perturbation: null, leadIn: null },
   });
   const episode = episodeSetup(episodes, { seed: input.seed ?? 0 });
-  const controller = spiderControllerFromGenome(input.genome, decoderFor(input.substrate, input), input.controller);
+  const controlDt = resolveSpiderOptions(options.spider ?? episode.options.spider).controlDt;
+  const controller = decodedController(
+    decoderFor(input.substrate, input),
+    input.genome,
+    input,
+    input.controller,
+    controlDt,
+  ).create();
   return runEpisode(controller, { ...episode.task, seconds }, episode.seed, {
     ...episode.options,
     ...options,

@@ -20,6 +20,9 @@ import { parseTaskSettings, type TaskName, type TaskSettings } from '../sim/task
 import { formatIssues } from '../core/validation/issues';
 import { parseSearchSettings, type SearchRunSettings } from './search-settings';
 import { parseMethodSettings, type MethodRunSettings } from './method-settings';
+import { parseSupgRunSettings, type SupgRunSettings } from './supg-run-settings';
+import { rebuildProblems } from '../core/hyperneat/genome-network';
+import { supgGenomeInit } from '../core/hyperneat/supg-cppn';
 import { SCRIPTED_NAMES, type ScriptedName } from '../controllers/scripted-controllers';
 
 export const RUN_SETTINGS_VERSION = 1;
@@ -105,7 +108,8 @@ export type EvaluationSettings = z.output<typeof evaluationSchema>;
 
 /** `search` and `novelty` (search-settings.ts) are present only in a run that does not search on the objective. */
 /** `method` and `esHyperneat` (method-settings.ts) are present only in an ES-HyperNEAT run. */
-export interface RunSettings extends SearchRunSettings, MethodRunSettings {
+/** `supg` (supg-run-settings.ts) is present only in a run with SUPGs. */
+export interface RunSettings extends SearchRunSettings, MethodRunSettings, SupgRunSettings {
   version: typeof RUN_SETTINGS_VERSION;
   /** The run seed: NEAT's generator and every evaluation seed derive from it. */
   seed: number;
@@ -134,6 +138,7 @@ const KNOWN_KEYS = [
   'method',
   'esHyperneat',
   'novelty',
+  'supg',
 ] as const;
 
 /** Validates run settings; throws one error that lists every problem by path. */
@@ -171,6 +176,9 @@ export function parseRunSettings(input: unknown): RunSettings {
   if (!spider.success) problems.push(...formatIssues(spider.error, 'spider'));
   const search = parseSearchSettings(raw);
   problems.push(...search.problems);
+  const supg = parseSupgRunSettings(raw);
+  problems.push(...supg.problems);
+  problems.push(...rebuildProblems({ ...method.settings, ...supg.settings }));
 
   if (
     problems.length > 0 ||
@@ -196,18 +204,23 @@ export function parseRunSettings(input: unknown): RunSettings {
     sensors: sensors.data,
     spider: (raw.spider ?? {}) as SpiderOptions,
     ...search.settings,
+    ...supg.settings,
   };
 }
 
-/** CPPN inputs [x1, y1, z1, x2, y2, z2] + bias; outputs: link expression, weight. */
-export function cppnGenomeInit(substrate: Substrate): GenomeInit {
+/**
+ * CPPN inputs [x1, y1, z1, x2, y2, z2] + bias; outputs: link expression, weight. With SUPGs the
+ * time input before the bias and the SUPG output (docs/supg.md).
+ */
+export function cppnGenomeInit(substrate: Substrate, spec: SupgRunSettings = {}): GenomeInit {
   const dims = substrate.inputs[0]?.length ?? 3;
-  return {
+  const init = {
     numInputs: dims * 2 + 1,
     numOutputs: 2,
     outputActivation: Activation.SignedSine,
     hiddenActivation: Activation.SignedGauss,
   };
+  return spec.supg ? supgGenomeInit(init) : init;
 }
 
 export interface RunSettingsOverrides {
@@ -227,6 +240,8 @@ export interface RunSettingsOverrides {
   /** 'objective' (default), 'novelty' or 'novelty+objective', and the novelty settings (search-settings.ts). */
   search?: string;
   novelty?: Record<string, unknown>;
+  /** SUPGs: true (the defaults) or SUPG settings (supg-run-settings.ts); absent or false: none. */
+  supg?: boolean | Record<string, unknown>;
 }
 
 /** The thesis's setup for a task (its champion's substrate and NEAT settings), with overrides. */
@@ -248,5 +263,6 @@ export function defaultRunSettings(task: TaskName, o: RunSettingsOverrides = {})
     spider: { ...o.spider },
     ...(o.search !== undefined ? { search: o.search } : {}),
     ...(o.novelty !== undefined ? { novelty: o.novelty } : {}),
+    ...(o.supg !== undefined ? { supg: o.supg } : {}),
   });
 }

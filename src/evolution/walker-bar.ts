@@ -84,6 +84,7 @@ export function replayInputOf(file: GenomeFile): ReplayInput {
     controller: file.controller,
     ...(file.sensors !== undefined ? { sensors: file.sensors } : {}),
     ...(file.method !== undefined ? { method: file.method, esHyperneat: file.esHyperneat ?? {} } : {}),
+    ...(file.supg !== undefined ? { supg: file.supg } : {}),
     task: file.task ?? 'walk',
     seed: file.seed ?? 0,
   };

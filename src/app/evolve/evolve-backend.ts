@@ -9,6 +9,8 @@ import type { WalkerCheck } from '../../evolution/walker-goal';
 import type { Checkpoint } from '../../evolution/checkpoint';
 import type { Recipe } from '../../evolution/recipes';
 import type { RunSettings } from '../../evolution/run-settings';
+import type { DecodeMethod } from '../../core/hyperneat/network-decoder';
+import type { SearchMode } from '../../core/novelty/combine';
 
 export interface EvolveRequest {
   task: 'stand' | 'walk';
@@ -23,6 +25,10 @@ export interface EvolveRequest {
   seconds: number;
   /** Stop at the first generation whose champion passes the walk bar (absent in older autosaves: no). */
   untilWalker?: boolean;
+  /** `cli train`'s --method, --search and --supg (absent, as in older autosaves: the recipe's). */
+  method?: DecodeMethod;
+  search?: SearchMode;
+  supg?: boolean;
 }
 
 export type EvolveStatus = 'idle' | 'running' | 'paused' | 'done' | 'error';

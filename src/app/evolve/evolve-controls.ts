@@ -1,10 +1,14 @@
 /**
  * The evolve view's form and buttons: task, recipe, population, generations, seed, workers,
- * episode seconds (the recipe's for the task until the user changes it), until a walker; start,
+ * episode seconds (the recipe's for the task until the user changes it), until a walker, the
+ * method (hyperneat | es-hyperneat), SUPGs on or off and the search (objective | novelty |
+ * novelty+objective), as `cli train`'s --method, --supg and --search; start,
  * pause, resume, reset; the progress bar of the generation under evaluation, a status line, the
  * walk bar's read-out with the offer to drive a walker, the resume offer after a reload, and the
  * replay's label and speed. Plain DOM; it reports what the user asked for and shows what it is told.
  */
+import { DECODE_METHODS, type DecodeMethod } from '../../core/hyperneat/network-decoder';
+import { SEARCH_MODES, type SearchMode } from '../../core/novelty/combine';
 import { RECIPE_LABELS, RECIPES, isRecipe, recipeOverrides, recipeSeconds, type Recipe } from '../../evolution/recipes';
 import { defaultRunSettings } from '../../evolution/run-settings';
 import { SPEED_MAX, SPEED_MIN } from '../sim-loop';
@@ -20,6 +24,12 @@ export interface EvolveForm {
   seconds: number;
   /** Stop at the first walker (walk only; `generations` is then the cap). */
   untilWalker: boolean;
+  /** How a CPPN becomes a network (docs/es-hyperneat.md). */
+  method: DecodeMethod;
+  /** What selection rewards (docs/novelty.md). */
+  search: SearchMode;
+  /** Single-unit pattern generators on the joints (docs/supg.md). */
+  supg: boolean;
 }
 
 export type EvolveButton =
@@ -64,7 +74,28 @@ export function evolveFormDefaults(workers: number): EvolveForm {
     workers,
     seconds: recipeSeconds('walk', 'ours'),
     untilWalker: true,
+    method: 'hyperneat',
+    search: 'objective',
+    supg: false,
   };
+}
+
+function checkbox(id: string, checked: boolean, title: string): HTMLInputElement {
+  const c = document.createElement('input');
+  c.type = 'checkbox';
+  c.id = id;
+  c.checked = checked;
+  c.title = title;
+  c.style.width = 'auto'; // the grid's inputs are 70 px wide; a check box stays a check box
+  return c;
+}
+
+function choiceSelect(id: string, choices: readonly string[], value: string): HTMLSelectElement {
+  const s = document.createElement('select');
+  s.id = id;
+  for (const c of choices) s.add(new Option(c, c));
+  s.value = value;
+  return s;
 }
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8].filter((s) => s >= SPEED_MIN && s <= SPEED_MAX);
@@ -113,12 +144,16 @@ export function createEvolveControls(
   const seed = numberInput('evolve-seed', defaults.seed, 0, 2 ** 31);
   const workers = numberInput('evolve-workers', defaults.workers, 1, 64);
   const seconds = numberInput('evolve-seconds', defaults.seconds, 0.5, 60);
-  const untilWalker = document.createElement('input');
-  untilWalker.type = 'checkbox';
-  untilWalker.id = 'evolve-until-walker';
-  untilWalker.checked = defaults.untilWalker;
-  untilWalker.title = 'stop at the first champion that passes the walk bar (walk only)';
-  untilWalker.style.width = 'auto'; // the grid's inputs are 70 px wide; a check box stays a check box
+  const untilWalker = checkbox(
+    'evolve-until-walker',
+    defaults.untilWalker,
+    'stop at the first champion that passes the walk bar (walk only)',
+  );
+  const method = choiceSelect('evolve-method', DECODE_METHODS, defaults.method);
+  method.title = 'the fixed hidden grid, or hidden neurons placed where the CPPN varies (ES-HyperNEAT)';
+  const search = choiceSelect('evolve-search', SEARCH_MODES, defaults.search);
+  search.title = 'what selection rewards: the task fitness, novel behaviour, or both';
+  const supg = checkbox('evolve-supg', defaults.supg, 'single-unit pattern generators, restarted by foot contact');
   // The episode length follows the task and recipe until the user types one.
   let secondsChosen = false;
   seconds.addEventListener('input', () => (secondsChosen = true));
@@ -144,6 +179,9 @@ export function createEvolveControls(
     field('workers', workers),
     field('episode s', seconds),
     field('until a walker', untilWalker),
+    field('method', method),
+    field('SUPG', supg),
+    field('search', search),
   );
 
   const buttons = new Map<EvolveButton, HTMLButtonElement>();
@@ -241,6 +279,11 @@ export function createEvolveControls(
         workers: Math.round(Number(workers.value)),
         seconds: Number(seconds.value),
         untilWalker: task.value === 'walk' && untilWalker.checked,
+        method: (DECODE_METHODS as readonly string[]).includes(method.value)
+          ? (method.value as DecodeMethod)
+          : 'hyperneat',
+        search: (SEARCH_MODES as readonly string[]).includes(search.value) ? (search.value as SearchMode) : 'objective',
+        supg: supg.checked,
       };
     },
     write(f) {
@@ -252,6 +295,9 @@ export function createEvolveControls(
       if (f.workers !== undefined) workers.value = String(f.workers);
       if (f.seconds !== undefined) seconds.value = String(f.seconds);
       if (f.untilWalker !== undefined) untilWalker.checked = f.untilWalker;
+      if (f.method !== undefined) method.value = f.method;
+      if (f.search !== undefined) search.value = f.search;
+      if (f.supg !== undefined) supg.checked = f.supg;
       followTask();
     },
     setProgress(done, total) {
@@ -268,7 +314,8 @@ export function createEvolveControls(
       buttons.get('pause')!.disabled = s !== 'running';
       buttons.get('resume')!.disabled = s !== 'paused';
       buttons.get('reset')!.disabled = s === 'idle';
-      for (const el of [task, recipe, population, generations, seed, workers, seconds]) el.disabled = !idle;
+      for (const el of [task, recipe, population, generations, seed, workers, seconds, method, search, supg])
+        el.disabled = !idle;
       followTask();
       if (!idle) untilWalker.disabled = true;
     },

@@ -348,6 +348,9 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
         workers: r.workers ?? workersDefault,
         seconds: r.seconds ?? recipeSeconds(r.task, recipe),
         untilWalker: r.task === 'walk' && (r.untilWalker ?? false),
+        method: r.method ?? 'hyperneat',
+        search: r.search ?? 'objective',
+        supg: r.supg ?? false,
       });
     },
     action: (a) => action(a),

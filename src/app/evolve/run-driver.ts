@@ -10,13 +10,17 @@ import { defaultRunSettings, type RunSettings } from '../../evolution/run-settin
 import type { EvolveBackend, EvolveEvents, EvolveRequest, EvolveStatus } from './evolve-backend';
 
 /**
- * The run settings `cli train --task T --recipe R --population P --seed S --seconds T` uses (a
- * staged recipe's first stage: later stages set their own episode length).
+ * The run settings `cli train --task T --recipe R --population P --seed S --seconds T [--method M]
+ * [--search S] [--supg]` uses (a staged recipe's first stage: later stages set their own episode
+ * length). SUPGs off leaves a recipe's own `supg` as it is, as leaving out --supg does.
  */
 export function runSettingsFor(r: EvolveRequest): RunSettings {
   const o = recipeOverrides(r.task, r.recipe);
   return defaultRunSettings(r.task, {
     ...o,
+    ...(r.method !== undefined ? { method: r.method } : {}),
+    ...(r.search !== undefined ? { search: r.search } : {}),
+    ...(r.supg ? { supg: typeof o.supg === 'object' ? o.supg : true } : {}),
     seed: r.seed,
     populationSize: r.population,
     task: { ...o.task, seconds: r.seconds },

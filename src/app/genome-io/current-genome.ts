@@ -5,7 +5,9 @@
  * so a failed load leaves the selection as it was.
  */
 import type { GenomeFile } from '../../core/genome-io/genome-file';
+import { decodeGenome } from '../../core/hyperneat/genome-network';
 import { decoderFor } from '../../core/hyperneat/network-decoder';
+import { DEFAULT_CONTROL_DT } from '../../controllers/genome-controller';
 import { connectionCount, type NetworkData } from '../../core/network/network-data';
 
 export interface SelectedGenome {
@@ -31,8 +33,8 @@ export class CurrentGenome {
 
   /** Selects a validated genome file (decodes it once; throws only if decoding itself fails). */
   set(file: GenomeFile, text: string, source: string): SelectedGenome {
-    // Rebuilt with the method the file records (absent: the fixed substrate).
-    const network = decoderFor(file.substrate, file).decode(file.genome);
+    // Rebuilt with the method the file records (absent: the fixed substrate); a SUPG genome's links at t = 0.
+    const { network } = decodeGenome(decoderFor(file.substrate, file), file.genome, file.supg, DEFAULT_CONTROL_DT);
     const g: SelectedGenome = { file, text, source, network, connections: connectionCount(network) };
     this.selected = g;
     for (const l of this.listeners) l(g);

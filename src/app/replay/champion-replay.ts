@@ -9,8 +9,9 @@
 import { decoderFor } from '../../core/hyperneat/network-decoder';
 import type { GenomeData } from '../../core/neat/genome-types';
 import type { NetworkController } from '../../controllers/network-controller';
-import { spiderControllerFromGenome } from '../../controllers/network-controller';
+import { decodedController } from '../../controllers/genome-controller';
 import { Episode, type EpisodeResult } from '../../sim/episode';
+import { resolveSpiderOptions } from '../../sim/physics/options';
 import { createTask } from '../../sim/tasks/registry';
 import { episodeSetup, prepareEpisodes, type PreparedEpisodes } from '../../evolution/episode-setup';
 import { aggregateFitness } from '../../evolution/evaluate-genome';
@@ -114,7 +115,9 @@ export class ChampionReplay extends EpisodeSession implements SimSession {
     const s = this.subject.settings;
     this.episodes = prepareEpisodes(s);
     this.worstFitness = createTask(s.task).worstFitness;
-    this.network = spiderControllerFromGenome(this.subject.genome, decoderFor(s.substrate, s), s.controller);
+    // As the evaluator builds it: the run's decoder, and its SUPGs at the run's control step.
+    const dt = resolveSpiderOptions(s.spider).controlDt;
+    this.network = decodedController(decoderFor(s.substrate, s), this.subject.genome, s, s.controller, dt).create();
     this.laps = 0;
     this.lastLapFitness = null;
     this.lastRoundFitness = null;

@@ -14,6 +14,7 @@ import { GenomeFileError } from '../../core/genome-io/errors';
 import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrate';
 import { SubstrateDecoder } from '../../core/hyperneat/decode';
 import { compileEsCppn, EsSubstrateDecoder } from '../../core/hyperneat/es-decode';
+import { timeSliceCppn } from '../../core/hyperneat/supg-cppn';
 import { networkStats } from '../../core/hyperneat/network-stats';
 import { THESIS_SUBSTRATE, type Substrate } from '../../core/hyperneat/substrate';
 import { substrateSchema } from '../../core/hyperneat/substrate-schema';
@@ -76,7 +77,9 @@ export async function run(argv: string[]): Promise<number> {
       : loaded.kind === 'genome-file'
         ? loaded.substrate
         : THESIS_SUBSTRATE;
-    assertDecodes(loaded.genome, substrate, path);
+    // A SUPG genome's CPPN has the time input whatever substrate it is decoded onto.
+    const supg = loaded.kind === 'genome-file' ? loaded.file.supg : undefined;
+    assertDecodes(loaded.genome, substrate, path, supg !== undefined ? { supg } : {});
     const fixed = values['cppn-activations'];
     if (fixed !== undefined && !/^\d+$/.test(fixed))
       throw new Error(`--cppn-activations must be a non-negative integer, got '${fixed}'`);
@@ -84,9 +87,11 @@ export async function run(argv: string[]): Promise<number> {
     // A genome file decoded onto its own substrate is rebuilt with the method it records.
     const es = loaded.kind === 'genome-file' && !values.substrate && loaded.file.method === 'es-hyperneat';
     const cppn = es ? compileEsCppn(loaded.genome, options) : compileCppn(loaded.genome, options);
+    // Links of a SUPG genome are decoded at t = 0 (docs/supg.md).
+    const linkCppn = supg !== undefined ? timeSliceCppn(cppn, substrate) : cppn;
     const net = es
-      ? new EsSubstrateDecoder(substrate, loaded.file.esHyperneat).decodeCppn(cppn)
-      : new SubstrateDecoder(substrate).decodeCppn(cppn);
+      ? new EsSubstrateDecoder(substrate, loaded.file.esHyperneat).decodeCppn(linkCppn)
+      : new SubstrateDecoder(substrate).decodeCppn(linkCppn);
     const report = {
       ...networkStats(net, substrate),
       cppn: {
@@ -98,6 +103,7 @@ export async function run(argv: string[]): Promise<number> {
       },
       genome_id: loaded.genome.id,
       method: es ? 'es-hyperneat' : 'hyperneat',
+      supg: supg !== undefined,
       format: loaded.kind,
     };
     if (values.json) {

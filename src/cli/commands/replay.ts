@@ -63,6 +63,7 @@ export async function run(argv: string[]): Promise<number> {
         ...(loaded.file.method !== undefined
           ? { method: loaded.file.method, esHyperneat: loaded.file.esHyperneat ?? {} }
           : {}),
+        ...(loaded.file.supg !== undefined ? { supg: loaded.file.supg } : {}),
         task: (task as TaskName | undefined) ?? loaded.file.task ?? 'walk',
         seed: intArg('seed', values.seed, loaded.file.seed ?? 0, 0),
       };

@@ -38,7 +38,7 @@ import { METHOD_SEARCH_USAGE, methodSearchOverrides } from '../method-search-opt
 const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--population N] [--generations G]
          [--seed S] [--workers W] [--seconds T] [--trials K] [--settings FILE | --recipe ours|thesis]
          [--resume CHECKPOINT] [--queue URL] [--until walker] [--json]
-         [--method hyperneat|es-hyperneat] [--search objective|novelty|novelty+objective]
+         [--method hyperneat|es-hyperneat] [--search objective|novelty|novelty+objective] [--supg]
   --generations G  total generations to evaluate (a resumed run goes on up to G)
   --workers W      worker threads (default: one per core); 0 evaluates in this thread
   --settings FILE  JSON overrides: { task, neat, controller, evaluation, spider, stages }; a lead-in's
@@ -71,6 +71,7 @@ const OPTIONS = {
   until: { type: 'string' },
   method: { type: 'string' },
   search: { type: 'string' },
+  supg: { type: 'boolean' },
   json: { type: 'boolean' },
   // For tests only (src/cli/until-walker.ts): other numbers for the walk bar.
   'test-only-walker-bar': { type: 'string' },
@@ -173,7 +174,17 @@ function prepare(values: Record<string, string | boolean | undefined>): {
   const timeLimitS = numberArg('time-limit', values['time-limit'], 600, 1);
   let run: EvolutionRun;
   if (typeof values.resume === 'string') {
-    for (const flag of ['population', 'seed', 'seconds', 'trials', 'settings', 'recipe', 'method', 'search'] as const) {
+    for (const flag of [
+      'population',
+      'seed',
+      'seconds',
+      'trials',
+      'settings',
+      'recipe',
+      'method',
+      'search',
+      'supg',
+    ] as const) {
       if (values[flag] !== undefined)
         throw new UsageError(`--${flag} cannot change a resumed run (its checkpoint holds the settings)`);
     }
@@ -195,7 +206,7 @@ function prepare(values: Record<string, string | boolean | undefined>): {
     const seconds = values.seconds === undefined ? undefined : numberArg('seconds', values.seconds, 0, 0.1, 3600);
     const settings: RunSettings = defaultRunSettings(task as TaskName, {
       ...o,
-      ...methodSearchOverrides(values),
+      ...methodSearchOverrides(values, o),
       seed: intArg('seed', values.seed, o.seed ?? 1, 0),
       populationSize: intArg(
         'population',

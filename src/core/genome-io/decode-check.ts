@@ -6,22 +6,34 @@
  */
 import { cppnOutputBounds } from '../cppn/cppn-bound';
 import { parseEsSettings } from '../hyperneat/es-settings';
-import { decoderFor, type DecoderSpec } from '../hyperneat/network-decoder';
+import { decodeGenome, rebuildProblems, type RebuildSpec } from '../hyperneat/genome-network';
+import { decoderFor } from '../hyperneat/network-decoder';
+import { SUPG_CPPN_OUTPUT } from '../hyperneat/supg-cppn';
+import { parseSupgSettings } from '../hyperneat/supg-settings';
 import { cppnInputCount, layerOf, Layer, type Substrate } from '../hyperneat/substrate';
 import { NeuronType, type GenomeData } from '../neat/genome-types';
 import { GenomeFileError } from './errors';
 
-/** Does the CPPN have the inputs and outputs this substrate's queries need? */
-export function cppnFitProblems(genome: GenomeData, substrate: Substrate, at = 'genome'): string[] {
+/** Does the CPPN have the inputs and outputs this substrate's queries need (a SUPG run's: docs/supg.md)? */
+export function cppnFitProblems(genome: GenomeData, substrate: Substrate, at = 'genome', supg = false): string[] {
   const inputs = genome.neurons.filter((n) => n.type === NeuronType.Input || n.type === NeuronType.Bias).length;
   const outputs = genome.neurons.filter((n) => n.type === NeuronType.Output).length;
-  const need = cppnInputCount(substrate);
+  const need = cppnInputCount(substrate) + (supg ? 1 : 0);
   const problems: string[] = [];
   if (inputs !== need)
-    problems.push(`${at}: the CPPN has ${inputs} inputs (bias included); the substrate needs ${need}`);
-  if (outputs < 2) problems.push(`${at}: the CPPN has ${outputs} outputs; decoding needs 2 (link, weight)`);
+    problems.push(
+      `${at}: the CPPN has ${inputs} inputs (bias included); ${supg ? 'a SUPG run on ' : ''}the substrate needs ${need}`,
+    );
+  if (supg && outputs <= SUPG_CPPN_OUTPUT)
+    problems.push(
+      `${at}: the CPPN has ${outputs} outputs; a SUPG run needs ${SUPG_CPPN_OUTPUT + 1} (link, weight, SUPG)`,
+    );
+  else if (outputs < 2) problems.push(`${at}: the CPPN has ${outputs} outputs; decoding needs 2 (link, weight)`);
   return problems;
 }
+
+/** The control step SUPG patterns are checked at when no bound proves them finite (the thesis's). */
+const CHECK_CONTROL_DT = 1 / 60;
 
 /** `inputs[3]`, `hidden[0]`: a node of the decoded network (inputs, outputs, hidden) by its layer. */
 function nodeName(s: Substrate, node: number): string {
@@ -40,9 +52,11 @@ export function decodingProblems(
   genome: GenomeData,
   substrate: Substrate,
   at = 'genome',
-  spec: DecoderSpec = {},
+  spec: RebuildSpec = {},
 ): string[] {
-  const fit = cppnFitProblems(genome, substrate, at);
+  const combination = rebuildProblems(spec);
+  if (combination.length > 0) return combination;
+  const fit = cppnFitProblems(genome, substrate, at, spec.supg !== undefined);
   if (fit.length > 0) return fit;
   let coordinate = 0;
   for (const layer of [substrate.inputs, substrate.hidden, substrate.outputs])
@@ -57,11 +71,17 @@ export function decodingProblems(
       Math.abs(es.CPPN_Bias),
     );
   }
+  // A SUPG query's time input runs from 0 to timeScale (its bias slot holds 1).
+  const supg = spec.supg === undefined ? null : parseSupgSettings(spec.supg);
+  if (supg) coordinate = Math.max(coordinate, supg.timeScale, 1);
   // The fixed decoder weighs a link by output 1, ES-HyperNEAT by output 0.
   const weightOutput = spec.method === 'es-hyperneat' ? 0 : 1;
-  const weightBound = cppnOutputBounds(genome, coordinate)[weightOutput]! * substrate.maxWeight;
-  if (weightBound <= 1e300) return [];
-  const net = decoderFor(substrate, spec).decode(genome);
+  const bounds = cppnOutputBounds(genome, coordinate);
+  const weightBound = bounds[weightOutput]! * substrate.maxWeight;
+  if (weightBound <= 1e300 && (!supg || bounds[SUPG_CPPN_OUTPUT]! <= 1e300)) return [];
+  const { network: net, patterns } = decodeGenome(decoderFor(substrate, spec), genome, spec.supg, CHECK_CONTROL_DT);
+  if (patterns && !patterns.table.every(Number.isFinite))
+    return [`${at}: the CPPN's SUPG output is not finite (its values overflow; are its weights far too large?)`];
   for (let t = 0; t < net.nodeCount; t++) {
     for (let k = net.rowStart[t]!; k < net.rowStart[t + 1]!; k++) {
       const w = net.weight[k]!;
@@ -76,7 +96,7 @@ export function decodingProblems(
 }
 
 /** Throws a GenomeFileError naming `file` when the genome does not decode to finite weights. */
-export function assertDecodes(genome: GenomeData, substrate: Substrate, file: string): void {
-  const problems = decodingProblems(genome, substrate);
+export function assertDecodes(genome: GenomeData, substrate: Substrate, file: string, spec: RebuildSpec = {}): void {
+  const problems = decodingProblems(genome, substrate, 'genome', spec);
   if (problems.length > 0) throw new GenomeFileError(file, problems);
 }

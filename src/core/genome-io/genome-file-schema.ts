@@ -8,6 +8,7 @@ import { z } from 'zod';
 import { networkControllerSettingsSchema } from '../hyperneat/controller-settings';
 import { esSettingsSchema } from '../hyperneat/es-settings';
 import { DECODE_METHODS } from '../hyperneat/network-decoder';
+import { supgSettingsSchema } from '../hyperneat/supg-settings';
 import { activationIdSchema, substrateSchema } from '../hyperneat/substrate-schema';
 
 export const GENOME_FILE_FORMAT = 'spider-evolution/genome';
@@ -82,6 +83,8 @@ export const genomeFileSchema = z
     method: z.enum(DECODE_METHODS).optional(),
     /** ES-HyperNEAT's settings, written (every key) with method 'es-hyperneat' and only then. */
     esHyperneat: esSettingsSchema.optional(),
+    /** SUPG settings (every key): the CPPN paints SUPG outputs (docs/supg.md); absent = no SUPGs. */
+    supg: supgSettingsSchema.optional(),
     task: z.record(z.string(), z.unknown()).optional(),
     neat: z.record(z.string(), z.unknown()).optional(),
     seed: z.number().int().nonnegative().optional(),

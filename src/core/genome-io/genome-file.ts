@@ -11,6 +11,7 @@
 import type { NetworkControllerSettings } from '../hyperneat/controller-settings';
 import { parseEsSettings, type EsSettingsInput } from '../hyperneat/es-settings';
 import type { DecodeMethod } from '../hyperneat/network-decoder';
+import { parseSupgSettings, type SupgSettingsInput } from '../hyperneat/supg-settings';
 import { LINK_CLASS_NAMES, type Substrate } from '../hyperneat/substrate';
 import type { GenomeData } from '../neat/genome-types';
 import { validateNeatSettings } from '../neat/settings';
@@ -53,6 +54,8 @@ export interface GenomeFile {
   method?: DecodeMethod;
   /** ES-HyperNEAT's settings; present exactly when method is 'es-hyperneat'. */
   esHyperneat?: EsSettingsInput;
+  /** Absent: no SUPG layer; files from before SUPGs leave it out (docs/supg.md). */
+  supg?: SupgSettingsInput;
   task?: Record<string, unknown>;
   neat?: Record<string, unknown>;
   seed?: number;
@@ -126,6 +129,8 @@ function canonical(f: GenomeFile): Record<string, unknown> {
     // every key, in the schema's order: the file says how to rebuild its controller
     out.esHyperneat = parseEsSettings(f.esHyperneat ?? {});
   }
+  // every key, in the schema's order, like esHyperneat
+  if (f.supg !== undefined) out.supg = parseSupgSettings(f.supg);
   if (f.task !== undefined) out.task = f.task;
   if (f.neat !== undefined) out.neat = f.neat;
   if (f.seed !== undefined) out.seed = f.seed;

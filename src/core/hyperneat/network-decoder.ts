@@ -4,11 +4,11 @@
  * (`es-hyperneat`, es-decode.ts: hidden neurons placed where the CPPN's pattern varies). A spec
  * without a method is plain HyperNEAT, so settings and files from before the switch read as before.
  */
-import type { CppnOptions } from '../cppn/cppn-network';
+import { compileCppn, type CppnNetwork, type CppnOptions } from '../cppn/cppn-network';
 import type { GenomeData } from '../neat/genome-types';
 import type { NetworkData } from '../network/network-data';
 import { SubstrateDecoder } from './decode';
-import { EsSubstrateDecoder } from './es-decode';
+import { compileEsCppn, EsSubstrateDecoder } from './es-decode';
 import type { EsSettingsInput } from './es-settings';
 import type { Substrate } from './substrate';
 
@@ -19,6 +19,13 @@ export type DecodeMethod = (typeof DECODE_METHODS)[number];
 export interface NetworkDecoder {
   readonly substrate: Substrate;
   decode(genome: GenomeData, options?: CppnOptions): NetworkData;
+  /** Decodes a CPPN compiled for this decoder (compileFor); a SUPG run passes a time slice of one. */
+  decodeCppn(cppn: CppnNetwork): NetworkData;
+}
+
+/** The genome's CPPN compiled as this decoder's `decode` compiles it (ES-HyperNEAT: its bias takes CPPN_Bias). */
+export function compileFor(decoder: NetworkDecoder, genome: GenomeData, options?: CppnOptions): CppnNetwork {
+  return decoder instanceof EsSubstrateDecoder ? compileEsCppn(genome, options) : compileCppn(genome, options);
 }
 
 /** How a network is decoded, as run settings and genome files record it (absent: hyperneat). */

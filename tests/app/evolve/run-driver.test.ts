@@ -55,6 +55,29 @@ describe('runSettingsFor', () => {
       workers: 3,
       seconds: 30,
       untilWalker: true,
+      method: 'hyperneat',
+      search: 'objective',
+      supg: false,
     });
+  });
+
+  it("the form's method, search and SUPG choices are cli train's --method, --search and --supg", () => {
+    const request: EvolveRequest = {
+      task: 'walk',
+      recipe: 'thesis',
+      population: 12,
+      generations: 3,
+      seed: 5,
+      workers: 1,
+      seconds: 7,
+    };
+    const base = { seed: 5, populationSize: 12, task: { seconds: 7 } };
+    // The defaults are the run without them.
+    expect(runSettingsFor({ ...request, method: 'hyperneat', search: 'objective', supg: false })).toEqual(
+      runSettingsFor(request),
+    );
+    const all = runSettingsFor({ ...request, method: 'es-hyperneat', search: 'novelty', supg: true });
+    expect(all).toEqual(defaultRunSettings('walk', { ...base, method: 'es-hyperneat', search: 'novelty', supg: true }));
+    expect([all.method, all.search, all.supg?.trigger]).toEqual(['es-hyperneat', 'novelty', 'foot-contact']);
   });
 });

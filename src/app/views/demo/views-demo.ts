@@ -5,7 +5,7 @@
  */
 import { decoderFor } from '../../../core/hyperneat/network-decoder';
 import type { NetworkController } from '../../../controllers/network-controller';
-import { spiderNetworkController } from '../../../controllers/network-controller';
+import { decodedController } from '../../../controllers/genome-controller';
 import { THESIS_SUBSTRATE } from '../../../core/hyperneat/substrate';
 import { MISC_SLOTS, SLOT_COUNT, contactSlot, jointSlot } from '../../../core/layout/body-grid';
 import {
@@ -85,9 +85,9 @@ export function mountViewsDemo(parent: HTMLElement = document.body): ViewsDemo {
       messageEl.textContent = r.message; // the shown genome stays
       return r;
     }
-    const decoder = decoderFor(r.file.substrate, r.file);
-    const network = decoder.decode(r.file.genome);
-    controller = spiderNetworkController(network, r.file.controller);
+    const decoded = decodedController(decoderFor(r.file.substrate, r.file), r.file.genome, r.file, r.file.controller);
+    const network = decoded.network;
+    controller = decoded.create();
     current = r;
     substrateView.setNetwork(network, r.file.substrate);
     cppnView.setGenome(r.file.genome);
