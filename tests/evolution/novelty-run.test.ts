@@ -1,5 +1,6 @@
 // Novelty search in the evolution loop: settings, behaviour from workers, search scores for
-// selection, the objective champion, checkpoints with the archive; deterministic on 1 and 2 workers.
+// selection, the objective champion, checkpoints with the archive; deterministic on 2 workers (that
+// 1, 2 or 3 threads give one run is evolution-determinism.test.ts's to show).
 import { afterAll, describe, expect, it } from 'vitest';
 import { parseNoveltySettings } from '../../src/core/novelty/settings';
 import { championFileText } from '../../src/evolution/champion-file';
@@ -119,9 +120,9 @@ describe('a novelty+objective run', () => {
     reference = outcome(run);
   });
 
-  it.each([1, 2])('is the same on %i worker thread(s) (the behaviour comes back from the workers)', async (size) => {
+  it('is the same on 2 worker threads (the behaviour comes back from the workers)', async () => {
     const run = EvolutionRun.create(SETTINGS);
-    await evolve(run, pool(SETTINGS, size), { untilGeneration: 3 });
+    await evolve(run, pool(SETTINGS, 2), { untilGeneration: 3 });
     expect(outcome(run)).toBe(reference);
   });
 

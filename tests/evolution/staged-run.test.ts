@@ -1,6 +1,7 @@
 // A staged run moves through its stages by itself, records where it is in its log and checkpoint,
 // and is a pure function of its settings and plan: the same champion file, byte for byte, when
-// resumed mid-stage and over 1 or 2 worker threads (the pool made again for each stage).
+// resumed mid-stage and over 2 worker threads (the pool made again for each stage; that 1, 2 or 3
+// threads give one run is evolution-determinism.test.ts's to show).
 import { afterAll, describe, expect, it } from 'vitest';
 import { championFileText } from '../../src/evolution/champion-file';
 import { makeCheckpoint, restoreCheckpoint } from '../../src/evolution/checkpoint';
@@ -119,10 +120,10 @@ describe('a staged run', () => {
     SLOW,
   );
 
-  it.each([1, 2])(
-    '%i worker thread(s), a pool per stage, give the same champion file',
-    async (workers) => {
-      expect(await championAfter(staged(), workers)).toBe(reference);
+  it(
+    '2 worker threads, a pool per stage, give the same champion file',
+    async () => {
+      expect(await championAfter(staged(), 2)).toBe(reference);
     },
     SLOW,
   );
