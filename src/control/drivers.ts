@@ -5,6 +5,7 @@
  * mode's slots (src/app/drive/champion-slots.ts), for the course pilot and the switching runs.
  */
 import type { ControllerSpec } from '../controllers/controller-spec';
+import { mirroredSpec } from '../controllers/mirror';
 import type { Turn } from './heading-commander';
 
 /** What the schedule asks for: standing or walking (a turn is held on top of it). */
@@ -20,6 +21,18 @@ export type Driver = Role | TurnRole;
 export type ControllerPair = Readonly<Record<Role, ControllerSpec>>;
 /** Stand and walk, and the turning controllers there are. */
 export type ControllerSet = ControllerPair & Readonly<Partial<Record<TurnRole, ControllerSpec>>>;
+
+/**
+ * The set with a missing side's turning controller as the mirror image of the other side's (the
+ * body is left-right symmetric: src/controllers/mirror.ts); unchanged with both sides or none.
+ */
+export function withMirroredTurns(controllers: ControllerSet): ControllerSet {
+  const left = controllers['turn-left'];
+  const right = controllers['turn-right'];
+  if (left && !right) return { ...controllers, 'turn-right': mirroredSpec(left) };
+  if (right && !left) return { ...controllers, 'turn-left': mirroredSpec(right) };
+  return controllers;
+}
 
 /** The turning controller's role for a held turn (+1 left, −1 right). */
 export const turnRole = (turn: Turn): TurnRole => (turn > 0 ? 'turn-left' : 'turn-right');

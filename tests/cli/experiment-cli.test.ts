@@ -92,7 +92,21 @@ describe('experiment CLI', () => {
     ]);
     expect(r.status).toBe(0);
     const json = JSON.parse(r.stdout);
-    expect(json.turning).toEqual({ 'turn-left': 'sine-gait' });
+    expect(json.turning).toEqual({ 'turn-left': 'sine-gait', 'turn-right': 'sine-gait (mirrored)' });
+    const none = await inProcess([
+      ...args,
+      '--turn-right',
+      'none',
+      '--turns',
+      '--minutes',
+      '0.05',
+      '--solo-seconds',
+      '1',
+      '--seeds',
+      '1',
+      '--json',
+    ]);
+    expect(JSON.parse(none.stdout).turning).toEqual({ 'turn-left': 'sine-gait' });
     expect(json.totals.seeds).toBe(1);
   });
 

@@ -9,6 +9,7 @@ import type { GenomeFile } from '../../core/genome-io/genome-file';
 import { parseGenomeFile } from '../../evolution/genome-files';
 import { genomeFileSpec, type ControllerSpec } from '../../controllers/controller-spec';
 import { IDLE, SCRIPTED_CONTROLLERS, type ScriptedName } from '../../controllers/scripted-controllers';
+import { mirroredSpec } from '../../controllers/mirror';
 
 /** What the driver asks for: the body moving (↑) or standing (↓), and a turn held (← / →) or none. */
 export type Move = 'walk' | 'stand';
@@ -49,8 +50,11 @@ export function slotSpec(slot: SlotName): SlotSpec {
   return SLOTS.find((s) => s.name === slot)!;
 }
 
-/** Where a slot's controller came from ('empty': nothing; the slot is never switched to). */
-export type SlotOrigin = 'bundled' | 'loaded' | 'scripted' | 'empty';
+/**
+ * Where a slot's controller came from ('empty': nothing; the slot is never switched to;
+ * 'mirrored': a turning slot without a genome, driving as the other side's mirror image).
+ */
+export type SlotOrigin = 'bundled' | 'loaded' | 'mirrored' | 'scripted' | 'empty';
 
 /** A controller spec (its `label` the HUD's: "bundled walk champion", "sine gait (stand-in)", a file name) and where it came from. */
 export interface SlotFill extends ControllerSpec {
@@ -80,7 +84,27 @@ export function genomeFill(file: GenomeFile, origin: 'bundled' | 'loaded', label
   return { ...genomeFileSpec(label, file), origin, file };
 }
 
-const holdsGenome = (f: SlotFill): boolean => f.origin === 'bundled' || f.origin === 'loaded';
+const holdsGenome = (f: SlotFill): boolean =>
+  f.origin === 'bundled' || f.origin === 'loaded' || f.origin === 'mirrored';
+
+/** The other side's turning slot. */
+const TWIN: Readonly<Partial<Record<SlotName, SlotName>>> = { 'turn-left': 'turn-right', 'turn-right': 'turn-left' };
+/** The other side's turning slot, for a turning slot; null for any other. */
+export const turningTwin = (slot: SlotName): SlotName | null => TWIN[slot] ?? null;
+
+/**
+ * The fill a turning slot without a genome of its own gets: the mirror image of the other side's
+ * genome (src/controllers/mirror.ts: the body is left-right symmetric), or nothing when that one
+ * holds none either. Null for a slot that keeps its fill (any other slot, or one holding a genome).
+ */
+export function mirroredFill(fills: Readonly<Record<SlotName, SlotFill>>, slot: SlotName): SlotFill | null {
+  const twin = TWIN[slot];
+  const own = fills[slot];
+  if (!twin || (own.origin !== 'empty' && own.origin !== 'mirrored')) return null;
+  const other = fills[twin];
+  if (other.origin !== 'bundled' && other.origin !== 'loaded') return scriptedFill(slot);
+  return { ...mirroredSpec(other), origin: 'mirrored', file: null, connections: other.connections };
+}
 
 /**
  * The slot that serves (move, turn) now: the first in SLOTS that serves it and holds a genome, else

@@ -17,7 +17,15 @@ import { createSpider, type SpiderPhysics } from '../../sim/physics/spider';
 import type { Vec3Out } from '../../sim/spider-api';
 import { EpisodeSession } from '../episode-session';
 import type { SimSession } from '../session';
-import { isSlotName, SLOT_NAMES, scriptedFill, type SlotFill, type SlotName } from './champion-slots';
+import {
+  isSlotName,
+  mirroredFill,
+  SLOT_NAMES,
+  scriptedFill,
+  type SlotFill,
+  type SlotName,
+  turningTwin,
+} from './champion-slots';
 
 /** Fixed: a reset replays the same run. */
 const DRIVE_SEED = 1;
@@ -55,6 +63,7 @@ export class DriveSession extends EpisodeSession implements SimSession {
       SlotName,
       SlotFill
     >;
+    for (const slot of SLOT_NAMES) this.fills[slot] = mirroredFill(this.fills, slot) ?? this.fills[slot];
     this.active = initial;
     this.incomingState = incoming;
     this.build();
@@ -143,10 +152,21 @@ export class DriveSession extends EpisodeSession implements SimSession {
 
   /** Puts another controller into a slot (takes over at once if that slot is active). */
   assign(slot: SlotName, fill: SlotFill): void {
+    this.put(slot, fill);
+    // A turning slot without a genome of its own follows its twin's (mirrored), or empties with it.
+    const twin = turningTwin(slot);
+    if (twin)
+      for (const s of [twin, slot]) {
+        const mirrored = mirroredFill(this.fills, s);
+        if (mirrored) this.put(s, mirrored);
+      }
+    this.revision++;
+  }
+
+  private put(slot: SlotName, fill: SlotFill): void {
     this.fills[slot] = fill;
     this.switcher.replace(slot, episodeController(this.episode, fill));
     if (slot === this.active) this.takeover();
-    this.revision++;
   }
 
   /** A new controller drives: it re-references its heading, so the command starts again from 0. */

@@ -12,7 +12,7 @@ import { isScriptedName, SCRIPTED_CONTROLLERS, SCRIPTED_NAMES } from '../../cont
 import { runResponsiveness, type ResponsivenessResult } from '../../control/responsiveness';
 import { runRobustness, type RobustnessResult } from '../../control/robustness';
 import type { ResponseSummary } from '../../control/response-time';
-import { type ControllerSet, type Driver, TURN_ROLES } from '../../control/drivers';
+import { type ControllerSet, type Driver, TURN_ROLES, withMirroredTurns } from '../../control/drivers';
 import type { HeadingReference, RecurrentState } from '../../core/hyperneat/controller-settings';
 import { THESIS_STANDER_SUBSTRATE, THESIS_SUBSTRATE } from '../../core/hyperneat/substrate';
 import { assertDecodes } from '../../core/genome-io/decode-check';
@@ -36,8 +36,9 @@ const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustne
   course:         --course square|figure8|FILE [--seeds N (10)] [--first-seed S (1)] [--deadband DEG (10)]
                   (--stand/--walk default to the bundled public/genomes/stand.json and walk.json)
   [--turn-left FILE] [--turn-right FILE]  turning controllers: each drives while its turn is held in
-                  walking (robustness --turns, course); without one the walker turns by the heading
-                  command alone. course: the bundled public/genomes/turn-*.json when present; none: without
+                  walking (robustness --turns, course); one side alone turns the other way mirrored;
+                  without any the walker turns by the heading command alone. course: the bundled
+                  public/genomes/turn-*.json when present. none: without that side (and no mirror)
   [--json]                  one JSON line instead of tables`;
 
 function readText(path: string): string {
@@ -93,7 +94,9 @@ function loadControllers(values: Values): ControllerSet {
   };
   for (const side of TURN_ROLES)
     if (values[side] !== undefined && values[side] !== 'none') set[side] = loadSpec(side, values);
-  return set as ControllerSet;
+  // One side's controller also turns the other way, mirrored, unless that side is 'none'.
+  const both = withMirroredTurns(set as ControllerSet);
+  return TURN_ROLES.some((side) => values[side] === 'none') ? (set as ControllerSet) : both;
 }
 
 function choice<T extends string>(

@@ -157,12 +157,33 @@ describe('DriveSession turning', () => {
   it('a turning slot serves walking with its turn held, after steer and before the walker', () => {
     const left = countingFill('L');
     const s = new DriveSession({}, 'stand');
+    expect(chooseSlot(s.allFills, 'walk', 'left')).toBe('walk'); // no turning genome: the walker turns by command
     s.assign('turn-left', left.fill);
     expect(chooseSlot(s.allFills, 'walk', 'left')).toBe('turn-left');
-    expect(chooseSlot(s.allFills, 'walk', 'right')).toBe('walk'); // no turn-right genome: the walker turns by command
+    expect(chooseSlot(s.allFills, 'walk', 'right')).toBe('turn-right'); // the left genome, mirrored
     expect(chooseSlot(s.allFills, 'walk', null)).toBe('walk');
     expect(chooseSlot(s.allFills, 'stand', 'left')).toBe('stand');
     s.assign('steer', countingFill('S').fill);
     expect(chooseSlot(s.allFills, 'walk', 'left')).toBe('steer');
+  });
+
+  it("a turning slot without a genome drives as its twin's mirror image, and follows it", () => {
+    const left = countingFill('L');
+    const s = new DriveSession({ 'turn-left': left.fill }, 'stand');
+    expect(s.fill('turn-right')).toMatchObject({ origin: 'mirrored', label: 'L (mirrored)' });
+    expect(chooseSlot(s.allFills, 'walk', 'right')).toBe('turn-right');
+    for (let i = 0; i < 61; i++) s.step();
+    s.setController('turn-right');
+    const acts = left.stats.acts;
+    s.step();
+    expect(left.stats.acts).toBe(acts + 1); // the mirror is the left genome, acting on reflected inputs
+    const right = countingFill('R');
+    s.assign('turn-right', right.fill); // a genome of its own replaces the mirror
+    expect(s.fill('turn-right').origin).toBe('loaded');
+    s.assign('turn-left', scriptedFill('turn-left')); // now the left slot mirrors the right
+    expect(s.fill('turn-left')).toMatchObject({ origin: 'mirrored', label: 'R (mirrored)' });
+    s.assign('turn-right', scriptedFill('turn-right')); // no genome on either side: both empty
+    expect(s.fill('turn-left').origin).toBe('empty');
+    expect(s.fill('turn-right').origin).toBe('empty');
   });
 });
