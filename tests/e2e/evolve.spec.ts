@@ -7,9 +7,8 @@
  *
  * Byte for byte across engines needs core and sim to compute every transcendental function with
  * src/core/math/det-math.ts (the page's own Math.* differs from Node's on a few per cent of
- * arguments: Chromium 156 vs Node 20). Until that is complete the champion's fitness still differs
- * in its last digits (measured: the 13th), so the main test checks the file exactly up to numbers
- * within 1e-9 (relative), and the strict byte-for-byte test is marked fixme.
+ * arguments: Chromium 156 vs Node 20); the annotation counts those differences. One run serves
+ * both the page checks and the byte-for-byte comparison (a second, identical run only repeated it).
  */
 import { execFile } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
@@ -34,26 +33,6 @@ const mathProbe = (): number[] => {
 async function mathDifferences(page: Page): Promise<number> {
   const theirs = await page.evaluate(mathProbe);
   return mathProbe().filter((v, i) => v !== theirs[i]).length;
-}
-
-/** Every number in two parsed JSON values within `rel` of each other, and everything else equal. */
-function expectNearlyEqual(a: unknown, b: unknown, rel: number, path = '$'): void {
-  if (typeof a === 'number' && typeof b === 'number') {
-    if (Math.abs(a - b) > rel * Math.max(1, Math.abs(a), Math.abs(b))) throw new Error(`${path}: ${a} vs ${b}`);
-    return;
-  }
-  if (Array.isArray(a) && Array.isArray(b)) {
-    expect(a.length, `${path} length`).toBe(b.length);
-    a.forEach((v, i) => expectNearlyEqual(v, b[i], rel, `${path}[${i}]`));
-    return;
-  }
-  if (a && b && typeof a === 'object' && typeof b === 'object') {
-    expect(Object.keys(a), `${path} keys`).toEqual(Object.keys(b));
-    for (const k of Object.keys(a))
-      expectNearlyEqual((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k], rel, `${path}.${k}`);
-    return;
-  }
-  expect(a, path).toEqual(b);
 }
 
 function cliTrain(out: string): Promise<unknown> {
@@ -98,7 +77,7 @@ async function untilGeneration(page: Page, n: number, timeout = 150_000): Promis
   await page.waitForFunction((n) => (window.__spider!.state().generation ?? -1) >= n, n, { timeout, polling: 250 });
 }
 
-test('a small run advances, plots its generations, replays its champion, and gives the cli train champion', async ({
+test('a small run advances, plots its generations, replays its champion, and gives the cli train champion file byte for byte', async ({
   page,
 }, testInfo) => {
   test.setTimeout(240_000);
@@ -195,25 +174,9 @@ test('a small run advances, plots its generations, replays its champion, and giv
     type: 'champion',
     description: `${cliText.length} bytes, best fitness ${done.bestFitness}; byte-identical to cli train: ${downloaded === cliText}; native Math.* differences between the engines: ${differs}/2400`,
   });
-  // The same champion (ids, genes, settings, generation, provenance), its numbers within 1e-9.
-  expectNearlyEqual(JSON.parse(downloaded), JSON.parse(cliText), 1e-9);
+  // The same champion file, byte for byte (ids, genes, settings, generation, provenance, numbers).
+  expect(downloaded).toBe(cliText);
   expectNoErrors(errors);
-});
-
-test('the browser champion file is byte for byte the cli train file', async ({ page }) => {
-  test.setTimeout(240_000);
-  await openApp(page, '/?quality=low');
-  const dir = mkdtempSync(join(tmpdir(), 'spider-e2e-'));
-  const out = join(dir, 'champion.json');
-  const cli = cliTrain(out);
-  await page.evaluate((r) => window.__spider!.startEvolution(r), RUN);
-  await page.waitForFunction(() => window.__spider!.state().evolution!.status === 'done', undefined, {
-    timeout: 200_000,
-    polling: 250,
-  });
-  const text = await page.evaluate(() => window.__spider!.championFile());
-  await cli;
-  expect(text).toBe(readFileSync(out, 'utf8'));
 });
 
 test('a reload during a run offers to resume, and resumes at the saved generation', async ({ page }) => {
