@@ -112,6 +112,28 @@ test('the switching experiment runs live in drive mode and reports response time
   expectNoErrors(errors);
 });
 
+test('the course button drives the square live: the pilot walks, the trail draws the course, any key ends it', async ({
+  page,
+}) => {
+  const errors = watchErrors(page);
+  await openApp(page, '/?quality=low');
+  const trail0 = await page.locator('#hud-trail').evaluate((c: HTMLCanvasElement) => c.toDataURL());
+  await page.locator('#run-course').click();
+  let s = await state(page);
+  expect(s.mode).toBe('drive');
+  expect(s.drive!.course).toMatchObject({ running: true, reached: 0, waypoints: 4 });
+  s = await page.evaluate(() => window.__spider!.step(60 + 300)); // the preparation second and 5 s of the course
+  expect(s.controller).toMatch(/^(walk|steer|turn-left|turn-right)$/);
+  expect(s.drive!.course!.lines[0]).toMatch(/^course square (running|finished|not finished)/);
+  await page.evaluate(() => window.__spider!.frames(3));
+  await expect(page.locator('#experiment-result')).toContainText('course square');
+  expect(await page.locator('#hud-trail').evaluate((c: HTMLCanvasElement) => c.toDataURL())).not.toBe(trail0);
+  await page.locator('#stage canvas').click();
+  await page.keyboard.press('ArrowDown');
+  expect((await state(page)).controller).toBe('stand');
+  expectNoErrors(errors);
+});
+
 test('holding Left turns the heading command, the HUD heading and the trail follow; Right brings it back', async ({
   page,
 }, testInfo) => {
