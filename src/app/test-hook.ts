@@ -5,6 +5,7 @@
  */
 import type { AppCore, AppMode, AppState, PerfState } from './app-core';
 import type { Recipe } from '../evolution/recipes';
+import type { ShownLane } from './evolve/population-watch';
 
 /** What the rest of the app adds to AppCore's state (evolution, drive, the selected genome). */
 export interface ExtraState {
@@ -23,6 +24,11 @@ export interface ExtraState {
     replay: { label: string; generation: number; time: number } | null;
     /** A saved run the app offers to resume (generation it was at), or null. */
     resumeOffer: { generation: number } | null;
+    /**
+     * The population view: whether it is shown (evolve mode, "show population" on) and the ghosts
+     * of the evaluations streaming now, each with its label and its sternum (lane offset included).
+     */
+    population?: { shown: boolean; lanes: ShownLane[] };
     error: string | null;
     /** A run until a walker: the latest champion judged (or the walker) and whether the page offers it to drive mode; null otherwise. */
     walker?: {

@@ -9,10 +9,12 @@ import { decoderFor, type NetworkDecoder } from '../core/hyperneat/network-decod
 import { decodedController } from '../controllers/genome-controller';
 import { connectionCount } from '../core/network/network-data';
 import type { GenomeData } from '../core/neat/genome-types';
-import { runEpisode, type EpisodeEnd, type EpisodeSummary } from '../sim/episode';
+import { Episode, runEpisode, type EpisodeEnd, type EpisodeSummary } from '../sim/episode';
 import { resolveSpiderOptions } from '../sim/physics/options';
 import { createTask } from '../sim/tasks/registry';
 import { episodeSetup, prepareEpisodes, type PreparedEpisodes } from './episode-setup';
+import { EpisodeStreamer } from './evaluation-stream';
+import type { JobStream } from './job-handler';
 import { parseRunSettings, type RunSettings } from './run-settings';
 
 export interface GenomeJob {
@@ -66,7 +68,12 @@ export function prepareEvaluation(settings: RunSettings): PreparedEvaluation {
   };
 }
 
-export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): GenomeEvaluation {
+/** With `streamer`, every episode sends live frames (the page's population view); the result is the same. */
+export function evaluateGenomeWith(
+  prep: PreparedEvaluation,
+  job: GenomeJob,
+  streamer: EpisodeStreamer | null = null,
+): GenomeEvaluation {
   const { settings, decoder } = prep;
   // With SUPGs (settings.supg) the controller carries the painted patterns (docs/supg.md).
   const decoded = decodedController(decoder, job.genome, settings, settings.controller, prep.controlDt);
@@ -77,12 +84,10 @@ export function evaluateGenomeWith(prep: PreparedEvaluation, job: GenomeJob): Ge
   const behaviours: Float64Array[] = [];
   for (let trial = 0; trial < settings.evaluation.trials; trial++) {
     const { task, seed, options } = episodeSetup(prep.episodes, { job, trial });
-    const r = runEpisode(
-      controller,
-      task,
-      seed,
-      recordBehaviour ? { ...options, behaviour: recordBehaviour } : options,
-    );
+    const opts = recordBehaviour ? { ...options, behaviour: recordBehaviour } : options;
+    const r = streamer
+      ? streamer.run(new Episode(controller, task, seed, opts), trial)
+      : runEpisode(controller, task, seed, opts);
     if (r.behaviour) behaviours.push(r.behaviour);
     trials.push({
       seed,
@@ -144,8 +149,8 @@ export function setup(context: unknown): void {
   preparedFor(context);
 }
 
-export function handle(context: unknown, job: GenomeJob): GenomeEvaluation {
-  return evaluateGenomeWith(preparedFor(context), job);
+export function handle(context: unknown, job: GenomeJob, stream?: JobStream): GenomeEvaluation {
+  return evaluateGenomeWith(preparedFor(context), job, stream ? new EpisodeStreamer(stream) : null);
 }
 
 /** The behaviour vector moves to the pool instead of being copied (it owns its buffer). */

@@ -8,10 +8,22 @@
 export interface JobHandler<Context, Job, Result> {
   /** Optional one-time preparation when a worker starts; a throw makes the pool fail fast. */
   setup?(context: Context): void | Promise<void>;
-  /** Evaluates one job. A throw becomes a failed outcome with its message; the worker lives on. */
-  handle(context: Context, job: Job): Result | Promise<Result>;
+  /**
+   * Evaluates one job. A throw becomes a failed outcome with its message; the worker lives on.
+   * `stream` is there only when the pool's caller watches this job: post frames to it as the job
+   * goes (reading, never changing, the evaluation).
+   */
+  handle(context: Context, job: Job, stream?: JobStream): Result | Promise<Result>;
   /** Buffers of the result to transfer instead of copy (they are detached in the worker). */
   transferables?(result: Result): ArrayBuffer[];
+}
+
+/** A watched job's way back to the pool: the request the job came with, and a frame sender. */
+export interface JobStream {
+  /** The job message's `stream` settings, as the pool's watcher sent them. */
+  readonly request: unknown;
+  /** Sends a frame now (structured-cloned: the caller may reuse its arrays after the call). */
+  post(frame: unknown): void;
 }
 
 // `any` so a registry can hold handlers of unrelated types; the pool's type parameters carry them.

@@ -7,7 +7,7 @@ import {
   type ToWorkerMessage,
 } from '../protocol/messages';
 import { errorReason } from './batch-evaluator';
-import type { AnyJobHandler, HandlerRegistry } from './job-handler';
+import type { AnyJobHandler, HandlerRegistry, JobStream } from './job-handler';
 
 /** The worker side of a channel: how the host answers and hears the pool. */
 export interface HostPort {
@@ -81,8 +81,15 @@ export function serveJobs(port: HostPort, registry: HandlerRegistry): void {
 
   async function runJob(h: Hosted, msg: JobMessage): Promise<void> {
     let result: unknown;
+    const stream: JobStream | undefined =
+      msg.stream === undefined
+        ? undefined
+        : {
+            request: msg.stream,
+            post: (frame) => post({ v: PROTOCOL_VERSION, type: 'stream', ticket: msg.ticket, frame }),
+          };
     try {
-      result = await h.handler.handle(h.context, msg.job);
+      result = await h.handler.handle(h.context, msg.job, stream);
     } catch (err) {
       post({ v: PROTOCOL_VERSION, type: 'job-failed', ticket: msg.ticket, reason: errorReason(err) });
       return;

@@ -22,9 +22,25 @@ export interface WorkerPoolOptions<Context> {
   readonly maxStartupFailures?: number;
 }
 
+/**
+ * Who watches a pool's jobs as they run (the page's population view). Jobs it selects are sent
+ * with its `request`; their handler posts frames, which arrive here. Watching only reads the
+ * evaluations: results are the same with or without a watcher.
+ */
+export interface PoolWatcher<Job extends JobBase> {
+  /** Whether to stream this job (`index`: its place in its batch). Decide by the job, never by timing. */
+  select(job: Job, index: number): boolean;
+  /** The handler's stream settings (structured-cloned into each selected job's message). */
+  readonly request: unknown;
+  /** A frame of a watched job, as it runs (a job re-run after a crash streams again from its start). */
+  onFrame(id: number, frame: unknown): void;
+}
+
 interface Task<Job extends JobBase, Result> {
   readonly batch: OpenBatch<Result>;
   readonly job: Job;
+  /** The job's place in its batch (what a watcher selects by). */
+  readonly index: number;
   /** Dispatches that ended with the worker crashing or hanging. */
   failures: number;
 }
@@ -64,6 +80,7 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
   /** Why the pool cannot work any more (closed, or workers that cannot start), or null. */
   private broken: string | null = null;
   private readonly terminations = new Set<Promise<void>>();
+  private watcher: PoolWatcher<Job> | null = null;
 
   constructor(private readonly opts: WorkerPoolOptions<Context>) {
     if (!Number.isInteger(opts.size) || opts.size < 1)
@@ -85,6 +102,14 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
     return this.made;
   }
 
+  /**
+   * Streams the jobs `watcher` selects from the next dispatch on (null: none, the default). A job
+   * already running keeps what it was sent with; frames arriving after watch(null) are dropped.
+   */
+  watch(watcher: PoolWatcher<Job> | null): void {
+    this.watcher = watcher;
+  }
+
   /** Workers alive now. */
   get liveWorkers(): number {
     return this.slots.length;
@@ -95,7 +120,7 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
     return OpenBatch.run(jobs, opts, {
       start: (batch) => {
         this.batches.add(batch);
-        for (const job of jobs) this.queue.push({ batch, job, failures: 0 });
+        jobs.forEach((job, index) => this.queue.push({ batch, job, index, failures: 0 }));
         this.dispatch();
       },
       abort: (batch, reason) => this.abortBatch(batch, reason),
@@ -156,9 +181,11 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
 
   private assign(slot: Slot<Job, Result>, task: Task<Job, Result>): void {
     slot.ticket = this.nextTicket++;
+    const w = this.watcher;
+    const stream = w?.select(task.job, task.index) ? { stream: w.request } : {};
     try {
       // Jobs are copied, never transferred: a crashed job must still be there to re-send.
-      slot.endpoint.postMessage({ v: PROTOCOL_VERSION, type: 'job', ticket: slot.ticket, job: task.job });
+      slot.endpoint.postMessage({ v: PROTOCOL_VERSION, type: 'job', ticket: slot.ticket, job: task.job, ...stream });
     } catch (err) {
       this.record(task, { ok: false, reason: `job not sendable: ${err instanceof Error ? err.message : String(err)}` });
       return;
@@ -196,6 +223,10 @@ export class WorkerPool<Job extends JobBase, Result, Context = unknown> implemen
         return;
       case 'init-failed':
         this.breakPool(`a worker could not start handler "${this.opts.handler}": ${msg.reason}`);
+        return;
+      case 'stream':
+        // Only the running dispatch's frames; a frame of one given up on, or after watch(null), is dropped.
+        if (slot.task !== null && msg.ticket === slot.ticket) this.watcher?.onFrame(slot.task.job.id, msg.frame);
         return;
       case 'result':
       case 'job-failed': {

@@ -4,7 +4,8 @@
  * One conversation per worker:
  *   pool → worker   init  (once: which job handler to host, and the shared context, e.g. task settings)
  *   worker → pool   ready (the handler is loaded and set up)   or   init-failed (reason)
- *   pool → worker   job   (one at a time; `ticket` numbers each dispatch)
+ *   pool → worker   job   (one at a time; `ticket` numbers each dispatch; `stream` asks for live frames)
+ *   worker → pool   stream (zero or more, only for a job that asked: what the evaluation looks like now)
  *   worker → pool   result | job-failed (the evaluation threw; the worker lives on)
  * Every message carries the protocol version so a stale worker bundle is caught, not misread.
  * DOM-free and Node-free: compiled by tsconfig.core.json.
@@ -27,6 +28,12 @@ export interface JobMessage<Job = unknown> {
   /** Unique per dispatch (a re-run gets a new ticket), so a late answer cannot be misfiled. */
   readonly ticket: number;
   readonly job: Job;
+  /**
+   * Present only when the pool's caller watches this job (the page's population view): the
+   * handler's stream settings (e.g. how many steps between frames). Streaming only reads the
+   * evaluation; its result is the same with or without it.
+   */
+  readonly stream?: unknown;
 }
 
 export type ToWorkerMessage<Context = unknown, Job = unknown> = InitMessage<Context> | JobMessage<Job>;
@@ -49,6 +56,14 @@ export interface ResultMessage<Result = unknown> {
   readonly result: Result;
 }
 
+/** A live frame of a watched job (see JobMessage.stream); the pool hands it to its watcher. */
+export interface StreamMessage<Frame = unknown> {
+  readonly v: ProtocolVersion;
+  readonly type: 'stream';
+  readonly ticket: number;
+  readonly frame: Frame;
+}
+
 export interface JobFailedMessage {
   readonly v: ProtocolVersion;
   readonly type: 'job-failed';
@@ -60,9 +75,10 @@ export type FromWorkerMessage<Result = unknown> =
   | ReadyMessage
   | InitFailedMessage
   | ResultMessage<Result>
+  | StreamMessage
   | JobFailedMessage;
 
-const FROM_WORKER_TYPES: ReadonlySet<string> = new Set(['ready', 'init-failed', 'result', 'job-failed']);
+const FROM_WORKER_TYPES: ReadonlySet<string> = new Set(['ready', 'init-failed', 'result', 'stream', 'job-failed']);
 const TO_WORKER_TYPES: ReadonlySet<string> = new Set(['init', 'job']);
 
 /** Why `msg` is not a well-formed message from a worker, or null if it is one. */
@@ -81,7 +97,10 @@ function envelopeProblem(msg: unknown, types: ReadonlySet<string>): string | nul
   if (m.v !== PROTOCOL_VERSION) return `message.v is ${String(m.v)}, expected protocol version ${PROTOCOL_VERSION}`;
   if (typeof m.type !== 'string' || !types.has(m.type))
     return `message.type ${JSON.stringify(m.type)} is not one of ${[...types].join(', ')}`;
-  if ((m.type === 'job' || m.type === 'result' || m.type === 'job-failed') && !Number.isInteger(m.ticket)) {
+  if (
+    (m.type === 'job' || m.type === 'result' || m.type === 'stream' || m.type === 'job-failed') &&
+    !Number.isInteger(m.ticket)
+  ) {
     return `message.ticket must be an integer in a ${m.type} message`;
   }
   if ((m.type === 'init-failed' || m.type === 'job-failed') && typeof m.reason !== 'string') {

@@ -18,6 +18,11 @@
  *   options: --max-workers N (default: cores)  --genomes G (default 2·lcm(1..N), capped at 24)
  *            --runs R (default 3)  --seconds T (scored, default 15)  --prep P (default 1)
  *
+ *   npm run --silent bench:evolve -- --stream --json   also times every batch with the page's population
+ *            stream on (every job streams its poses every 6 control steps to a watcher here, as the
+ *            page asks), alternating off/on within each round: streamingOverhead per worker count
+ *            is median(on) ÷ median(off) − 1, and the results must be identical either way
+ *
  *   npm run --silent bench:evolve -- --queue --json   the local pool of 2 against 2 `cli worker`
  *            processes over a Redis job queue on this machine (tests/bench/evolve-queue.ts): the
  *            throughput ratio and the per-job overhead; --queue-workers N (default 2),
@@ -32,7 +37,8 @@ import type { GenomeEvaluation, GenomeJob } from '../../src/evolution/evaluate-g
 import { EvolutionRun } from '../../src/evolution/evolution-run';
 import { createNodeWorkerPool } from '../../src/evolution/node-worker-endpoint';
 import { defaultRunSettings, type RunSettings } from '../../src/evolution/run-settings';
-import type { WorkerPool } from '../../src/evolution/worker-pool';
+import { DEFAULT_STREAM_REQUEST } from '../../src/evolution/evaluation-stream';
+import type { PoolWatcher, WorkerPool } from '../../src/evolution/worker-pool';
 import { fingerprint, median, queueBench, round3 } from './evolve-queue';
 
 const { values } = parseArgs({
@@ -44,6 +50,7 @@ const { values } = parseArgs({
     seconds: { type: 'string', default: '15' },
     prep: { type: 'string', default: '1' },
     queue: { type: 'boolean', default: false },
+    stream: { type: 'boolean', default: false },
     'queue-workers': { type: 'string' },
     redis: { type: 'string' },
     'short-jobs': { type: 'string' },
@@ -143,6 +150,17 @@ async function main(): Promise<void> {
   const times = new Map<number, number[]>(counts.map((k) => [k, []]));
   // CPU seconds the process (workers included) spent per batch: what the batch cost whatever the load.
   const cpu = new Map<number, number[]>(counts.map((k) => [k, []]));
+  // --stream: the same batches with the population stream on (every job watched, as the page asks).
+  const streamTimes = new Map<number, number[]>(counts.map((k) => [k, []]));
+  const streamCpu = new Map<number, number[]>(counts.map((k) => [k, []]));
+  let frames = 0;
+  const watcher: PoolWatcher<GenomeJob> = {
+    select: () => true,
+    request: DEFAULT_STREAM_REQUEST,
+    onFrame: () => {
+      frames++;
+    },
+  };
   let reference: string | null = null;
   let consistent = true;
   let failures = 0;
@@ -168,14 +186,27 @@ async function main(): Promise<void> {
     for (let r = 0; r < runs; r++) {
       // Alternate the order, so neither end of a round is always the more loaded one.
       for (const k of r % 2 === 0 ? counts : [...counts].reverse()) {
-        const c0 = process.cpuUsage();
-        const t0 = performance.now();
-        const out = await pools.get(k)!.evaluate(jobs);
-        times.get(k)!.push((performance.now() - t0) / 1000);
-        const c = process.cpuUsage(c0);
-        cpu.get(k)!.push((c.user + c.system) / 1e6);
-        check(out);
-        if (r === 0 && k === 1) failures = [...out.values()].filter((o) => !o.ok).length;
+        // With --stream, off and on alternate which goes first, round by round.
+        const modes = values.stream ? (r % 2 === 0 ? [false, true] : [true, false]) : [false];
+        for (const streaming of modes) {
+          const pool = pools.get(k)!;
+          pool.watch(streaming ? watcher : null);
+          const c0 = process.cpuUsage();
+          const t0 = performance.now();
+          const out = await pool.evaluate(jobs);
+          const wall = (performance.now() - t0) / 1000;
+          const c = process.cpuUsage(c0);
+          pool.watch(null);
+          check(out);
+          if (streaming) {
+            streamTimes.get(k)!.push(wall);
+            streamCpu.get(k)!.push((c.user + c.system) / 1e6);
+            continue;
+          }
+          times.get(k)!.push(wall);
+          cpu.get(k)!.push((c.user + c.system) / 1e6);
+          if (r === 0 && k === 1) failures = [...out.values()].filter((o) => !o.ok).length;
+        }
       }
     }
     const base = genomeCount / median(times.get(1)!);
@@ -192,6 +223,19 @@ async function main(): Promise<void> {
         cpuSecondsPerEval: round3(median(cpu.get(k)!) / genomeCount),
         /** CPU seconds ÷ wall seconds: the cores the batch really got (k on an idle machine). */
         coresUsed: round2(median(cpu.get(k)!.map((c, i) => c / ts[i]!))),
+        ...(values.stream
+          ? {
+              streamingBatchSeconds: streamTimes.get(k)!.map(round3),
+              /** median(stream on) ÷ median(stream off) − 1: what watching the population costs the workers. */
+              streamingOverhead: round3(median(streamTimes.get(k)!) / median(ts) - 1),
+              /** The same for CPU seconds (workers and main thread): less shaken by the machine's other load. */
+              streamingCpuOverhead: round3(median(streamCpu.get(k)!) / median(cpu.get(k)!) - 1),
+              streamingCpuSecondsPerEval: round3(median(streamCpu.get(k)!) / genomeCount),
+              /** CPU seconds of every batch, off and on, to see the spread. */
+              batchCpuSeconds: cpu.get(k)!.map(round3),
+              streamingBatchCpuSeconds: streamCpu.get(k)!.map(round3),
+            }
+          : {}),
       };
     });
     const result = {
@@ -199,6 +243,7 @@ async function main(): Promise<void> {
       warmupSeconds: round2(warmSeconds),
       failedEvaluations: failures,
       consistentResults: consistent,
+      ...(values.stream ? { streamedFrames: frames } : {}),
       workers: rows,
     };
     if (values.json) {
@@ -217,8 +262,17 @@ async function main(): Promise<void> {
           `${row.cpuSecondsPerEval.toFixed(3).padStart(10)}  ${row.coresUsed.toFixed(2).padStart(10)}  ${row.batchSeconds.join(' ')}\n`,
       );
     }
+    if (values.stream) {
+      for (const row of rows) {
+        process.stdout.write(
+          `streaming, ${row.workers} worker(s): overhead ${((row.streamingOverhead ?? 0) * 100).toFixed(1)} % wall, ` +
+            `${((row.streamingCpuOverhead ?? 0) * 100).toFixed(1)} % CPU ` +
+            `(on: ${(row.streamingBatchSeconds ?? []).join(' ')} s; off: ${row.batchSeconds.join(' ')} s)\n`,
+        );
+      }
+    }
     process.stdout.write(
-      `\nresults identical across worker counts: ${consistent ? 'yes' : 'NO'}; failed evaluations: ${failures}\n`,
+      `\nresults identical across worker counts${values.stream ? ' and stream on/off' : ''}: ${consistent ? 'yes' : 'NO'}; failed evaluations: ${failures}\n`,
     );
   } finally {
     await Promise.all([...pools.values()].map((p) => p.close()));

@@ -8,6 +8,11 @@
  * are pure functions of (genome, settings, generation, genome id), so a paused run resumes exactly
  * as if it had never paused — at the cost of the evaluations that were running, not a generation.
  *
+ * Watching the population (watchPopulation): the pool streams live frames of some evaluations
+ * (every job with ≤ 8 workers, else every k-th of the batch, so that at most ~8 run at once; chosen
+ * by the job's place in its batch, never by timing). Streaming only reads the episodes: the run
+ * and its champion file are the same with it on or off.
+ *
  * The champion file is made as `cli train` makes it (same EvolutionRun, same seeds, same
  * provenance), so the same settings give the same bytes in the browser and on the command line.
  */
@@ -16,6 +21,8 @@ import { makeCheckpoint, restoreCheckpoint } from '../../evolution/checkpoint';
 import { championFileText } from '../../evolution/champion-file';
 import { createBrowserWorkerPool, defaultBrowserPoolSize } from '../../evolution/browser-worker-endpoint';
 import type { GenomeEvaluation, GenomeJob } from '../../evolution/evaluate-genome';
+import { DEFAULT_STREAM_REQUEST, type PoseFrame } from '../../evolution/evaluation-stream';
+import { WorkerPool, type PoolWatcher } from '../../evolution/worker-pool';
 import {
   EvolutionRun,
   type Champion,
@@ -23,6 +30,7 @@ import {
   type GenomeEvaluator,
 } from '../../evolution/evolution-run';
 import type { GenomeData } from '../../core/neat/genome-types';
+import type { PopulationState } from '../../core/neat/population-state';
 import type { RunSettings } from '../../evolution/run-settings';
 import { ResumableEvaluator } from '../../evolution/resumable-evaluator';
 import { StageEvaluator } from '../../evolution/stage-evaluator';
@@ -38,7 +46,13 @@ export type SessionState = 'idle' | 'running' | 'paused' | 'done' | 'error';
 
 export interface SessionEvents {
   state: { state: SessionState; error?: string };
-  'generation-start': { generation: number; genomes: readonly GenomeData[]; target: number };
+  'generation-start': {
+    generation: number;
+    genomes: readonly GenomeData[];
+    target: number;
+    /** Each genome's species id (genome id → species id), for the population view's labels. */
+    species: ReadonlyMap<number, number>;
+  };
   progress: { generation: number; done: number; total: number };
   'generation-end': GenerationEnd;
   /** A champion judged against the walk bar (runs until a walker): after each generation, and a restored run's champion. */
@@ -82,6 +96,24 @@ export interface RunOptions {
 
 type Listener<K extends keyof SessionEvents> = (event: SessionEvents[K]) => void;
 
+/** A live frame of genome `id`'s evaluation (see watchPopulation). */
+export type PopulationListener = (id: number, frame: PoseFrame) => void;
+
+/** At most this many evaluations stream at once (with more workers, every k-th job streams). */
+export const MAX_STREAMS = 8;
+
+/** Whether the job at `index` of its batch streams, with `workers` workers: by its place alone, never by timing. */
+export function streamsJob(index: number, workers: number): boolean {
+  return index % Math.ceil(workers / MAX_STREAMS) === 0;
+}
+
+/** Genome id → species id, from a population's species records. */
+function speciesOf(species: readonly { id: number; members: readonly number[] }[]): Map<number, number> {
+  const out = new Map<number, number>();
+  for (const sp of species) for (const id of sp.members) out.set(id, sp.id);
+  return out;
+}
+
 export class EvolutionSession {
   private run: EvolutionRun | null = null;
   private evaluator: ResumableEvaluator | null = null;
@@ -93,6 +125,11 @@ export class EvolutionSession {
   private loop: Promise<void> | null = null;
   private readonly listeners = new Map<keyof SessionEvents, Set<(e: never) => void>>();
   private readonly workers: number;
+  /** The pool evaluating now (a staged run makes one per stage), if it is a WorkerPool. */
+  private pool: WorkerPool<GenomeJob, GenomeEvaluation> | null = null;
+  private watcher: PoolWatcher<GenomeJob> | null = null;
+  /** The species of the generation about to be evaluated, taken from the last generation's checkpoint. */
+  private nextSpecies: { generation: number; byId: Map<number, number> } | null = null;
 
   constructor(private readonly opts: EvolutionSessionOptions = {}) {
     this.workers = Math.max(1, Math.floor(opts.workers ?? defaultBrowserPoolSize()));
@@ -118,6 +155,21 @@ export class EvolutionSession {
   /** The first champion that passed the walk bar (a run until a walker), or null. */
   get walker(): WalkerCheck | null {
     return this.goal?.walker ?? null;
+  }
+
+  /**
+   * Streams live frames of the evaluations (see the class comment) to `listener` from the next job
+   * on, for this and later runs of the session; null stops streaming (the workers send nothing).
+   */
+  watchPopulation(listener: PopulationListener | null): void {
+    this.watcher = listener
+      ? {
+          select: (_job, index) => streamsJob(index, this.workers),
+          request: DEFAULT_STREAM_REQUEST,
+          onFrame: (id, frame) => listener(id, frame as PoseFrame),
+        }
+      : null;
+    this.pool?.watch(this.watcher);
   }
 
   /** Subscribes to an event; returns the unsubscribe function. */
@@ -191,6 +243,8 @@ export class EvolutionSession {
     this.run = null;
     this.goal = null;
     this.barChecker = null;
+    this.pool = null;
+    this.nextSpecies = null;
     await loop;
     await evaluator?.close();
     await barChecker?.close();
@@ -216,7 +270,8 @@ export class EvolutionSession {
   }
 
   private begin(run: EvolutionRun, untilGeneration: number, untilWalker: boolean): void {
-    const create = this.opts.createEvaluator ?? ((s: RunSettings, n: number) => this.defaultPool(s, n));
+    const make = this.opts.createEvaluator ?? ((s: RunSettings, n: number) => this.defaultPool(s, n));
+    const create = (s: RunSettings, n: number): GenomeEvaluator => this.watched(make(s, n));
     this.run = run;
     this.target = untilGeneration;
     if (untilWalker) {
@@ -235,6 +290,15 @@ export class EvolutionSession {
     );
     this.setState('running');
     this.loop = this.generations();
+  }
+
+  /** A worker pool gets the population watcher (any other evaluator cannot stream). */
+  private watched(evaluator: GenomeEvaluator): GenomeEvaluator {
+    if (evaluator instanceof WorkerPool) {
+      this.pool = evaluator as WorkerPool<GenomeJob, GenomeEvaluation>;
+      this.pool.watch(this.watcher);
+    }
+    return evaluator;
   }
 
   private defaultPool(settings: RunSettings, workers: number): GenomeEvaluator {
@@ -271,7 +335,11 @@ export class EvolutionSession {
             {
               onGenerationStart: (generation, g) => {
                 genomes = g;
-                this.emit('generation-start', { generation, genomes: g, target: this.target });
+                const species =
+                  this.nextSpecies?.generation === generation
+                    ? this.nextSpecies.byId
+                    : speciesOf(run.populationState.species);
+                this.emit('generation-start', { generation, genomes: g, target: this.target, species });
               },
               onProgress: (done, total) => this.emit('progress', { generation: run.generation, done, total }),
             },
@@ -301,13 +369,17 @@ export class EvolutionSession {
 
   private emitGenerationEnd(run: EvolutionRun, record: GenerationRecord, genomes: readonly GenomeData[]): void {
     const best = genomes.find((g) => g.id === record.bestGenomeId);
+    const checkpoint = makeCheckpoint(run);
+    // The checkpoint's population is run.populationState (typed unknown for the file's sake).
+    const next = (checkpoint.population as PopulationState).species;
+    this.nextSpecies = { generation: run.generation, byId: speciesOf(next) };
     this.emit('generation-end', {
       record,
       history: run.history,
       generationChampion: best ? { genome: best, fitness: record.best } : null,
       champion: run.champion(),
       championText: this.championFileText(),
-      checkpoint: makeCheckpoint(run),
+      checkpoint,
       generation: run.generation,
       target: this.target,
     });

@@ -56,6 +56,8 @@ export interface EvolveEvents {
   generation(event: GenerationEvent): void;
   /** A champion judged against the walk bar (a run until a walker). */
   walker?(check: WalkerCheck, passed: boolean): void;
+  /** A generation's evaluation begins: its number and each genome's species (genome id → species id). */
+  generationStart?(generation: number, species: ReadonlyMap<number, number>): void;
 }
 
 export interface EvolveBackend {

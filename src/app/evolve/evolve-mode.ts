@@ -26,6 +26,7 @@ import type { WalkerCheck } from '../../evolution/walker-goal';
 import type { EvolveRequest, EvolveStatus, GenerationEvent } from './evolve-backend';
 import { createEvolveControls, evolveFormDefaults, type EvolveButton } from './evolve-controls';
 import { createEvolveExports } from './evolve-exports';
+import { createPopulationWatch } from './population-watch';
 import { RunDriver } from './run-driver';
 import { walkerProgress } from './walker-progress';
 
@@ -59,7 +60,8 @@ const ACTIVATION_PERIOD = 1 / 15;
 
 export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): EvolveMode {
   const { core, genome, genomePanel, scene } = deps;
-  const idle = createSandboxSession({ controller: 'rest-pose' }).session;
+  const idleSandbox = createSandboxSession({ controller: 'rest-pose' });
+  const idle = idleSandbox.session;
   let replay: ChampionReplay | null = null;
   let history: readonly GenerationRecord[] = [];
   let championText: string | null = null;
@@ -90,6 +92,13 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
     (s) => core.setSpeed(s),
   );
   const plots = createEvolutionPlots(controls.plotSlot);
+  // The ghosts of the evaluations running now (the toggle sits above the plots).
+  const population = createPopulationWatch({
+    scene,
+    bodies: idleSandbox.bodies,
+    before: controls.plotSlot,
+    watch: (listener) => driver.watchPopulation(listener),
+  });
   const views = createGenomeViews(genomePanel.substrateSlot, genomePanel.cppnSlot, genome);
 
   const describe = (): string => {
@@ -131,6 +140,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
   };
 
   const onGeneration = (e: GenerationEvent): void => {
+    population.clear();
     history = e.history;
     championText = walker ? walker.fileText : e.championText;
     const now = performance.now();
@@ -187,6 +197,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
       controls.setProgress(done, total);
     },
     generation: onGeneration,
+    generationStart: (_generation, species) => population.generationStart(species),
     walker(c, passed) {
       check = c;
       if (passed && !walker) {
@@ -199,6 +210,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
   });
 
   const clear = (): void => {
+    population.clear();
     shownChampion = shownGeneration = -1;
     check = walker = null;
     stageLabel = null;
@@ -320,10 +332,12 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
     setActive(on) {
       active = on;
       controls.element.hidden = !on;
+      population.setActive(on);
       if (on) scene.camera.follow = true;
     },
     update(wallDt) {
       if (!active) return;
+      population.update();
       sinceWalkerRefresh += wallDt;
       if (sinceWalkerRefresh >= 1 && status === 'running') {
         sinceWalkerRefresh = 0;
@@ -366,6 +380,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
           plotPoints: { ...plots.points },
           replay: replay ? { label: replay.label(), generation: replay.current.generation, time: replay.time } : null,
           resumeOffer: saved ? { generation: saved.generation } : null,
+          population: population.state(),
           error,
           walker: driver.request?.untilWalker
             ? {

@@ -4,7 +4,7 @@
  * `cli train` writes it), made from the view's request. A session's worker count is fixed, so each
  * start or restore makes a fresh one with the requested workers.
  */
-import { EvolutionSession, type EvolutionSessionOptions } from './evolution-session';
+import { EvolutionSession, type EvolutionSessionOptions, type PopulationListener } from './evolution-session';
 import { recipeOverrides, recipeStages } from '../../evolution/recipes';
 import { defaultRunSettings, type RunSettings } from '../../evolution/run-settings';
 import type { EvolveBackend, EvolveEvents, EvolveRequest, EvolveStatus } from './evolve-backend';
@@ -31,6 +31,7 @@ export class RunDriver implements EvolveBackend {
   private session: EvolutionSession | null = null;
   private req: EvolveRequest | null = null;
   private statusNow: EvolveStatus = 'idle';
+  private population: PopulationListener | null = null;
 
   /** `session` options other than the worker count (tests pass an in-process evaluator). */
   constructor(
@@ -59,6 +60,12 @@ export class RunDriver implements EvolveBackend {
     await s.restore(checkpointText, request.generations, { untilWalker: request.untilWalker ?? false });
   }
 
+  /** Live frames of the evaluations (the population view) for this and later runs; null: none. */
+  watchPopulation(listener: PopulationListener | null): void {
+    this.population = listener;
+    this.session?.watchPopulation(listener);
+  }
+
   async pause(): Promise<void> {
     await this.session?.pause();
   }
@@ -79,6 +86,10 @@ export class RunDriver implements EvolveBackend {
     const s = new EvolutionSession({ ...this.sessionOptions, workers: Math.max(1, request.workers) });
     this.session = s;
     this.req = request;
+    s.watchPopulation(this.population);
+    s.on('generation-start', (e) => {
+      if (this.session === s) this.events.generationStart?.(e.generation, e.species);
+    });
     s.on('state', (e) => {
       if (this.session === s) this.setStatus(e.state, e.error);
     });

@@ -2,6 +2,7 @@
  * The whole 3D view put together: canvas, stage (ground, grid, lights), the spider's meshes and
  * the orbit camera. `draw` takes poses the simulation already produced; nothing here steps it.
  */
+import type * as THREE from 'three';
 import type { BodyVisual } from './body-visual';
 import { createCameraRig, type CameraRig } from './camera-rig';
 import { createSpiderView } from './spider-view';
@@ -26,6 +27,10 @@ export interface SpiderScene {
    * Returns whether it rendered.
    */
   draw(poses: Float64Array, sternum: { x: number; y: number; z: number }, wallDt: number, simChanged: boolean): boolean;
+  /** Adds something more to draw (the population view's ghosts); remove it with removeFromParent(). */
+  add(object: THREE.Object3D): void;
+  /** What the scene shows changed outside `draw`'s poses (the ghosts moved): the next draw renders. */
+  invalidate(): void;
   /** Snap the camera to the sternum (after a reset). */
   jumpTo(sternum: { x: number; y: number; z: number }): void;
   dispose(): void;
@@ -79,6 +84,13 @@ export function createSpiderScene(
       spider.update(poses);
       stage.follow(sternum.x, 0, sternum.z);
       viewport.render(stage.scene, camera.camera);
+      dirty = true;
+    },
+    add(object) {
+      stage.scene.add(object);
+      dirty = true;
+    },
+    invalidate() {
       dirty = true;
     },
     jumpTo(sternum) {
