@@ -62,6 +62,10 @@ export function createPopulationWatch(deps: PopulationWatchDeps): PopulationWatc
   const lanes = new PopulationLanes(bodies.length);
   const poses = new Float64Array(bodies.length * 7);
   const point = new THREE.Vector3();
+  /** Each lane's sternum as last posed (x, y, z): the labels follow it without blending again. */
+  const heads = new Float64Array(MAX_LANES * 3);
+  /** Each label's transform as last written, so an unmoved label costs no style change. */
+  const placed = new Array<string>(MAX_LANES).fill('');
   let view: PopulationView | null = null;
   let labels: HTMLElement[] = [];
   let labelLayer: HTMLElement | null = null;
@@ -104,6 +108,7 @@ export function createPopulationWatch(deps: PopulationWatchDeps): PopulationWatc
     });
     (scene.canvas.parentElement ?? document.body).append(labelLayer);
     colours.fill(-1);
+    placed.fill('');
     drawn = -1;
     deps.watch(listener);
   };
@@ -156,6 +161,7 @@ export function createPopulationWatch(deps: PopulationWatchDeps): PopulationWatc
             view.setColour(i, c);
           }
           view.setLane(i, poses);
+          heads.set(poses.subarray(sternum * 7, sternum * 7 + 3), i * 3);
         }
         view.commit();
         scene.invalidate();
@@ -169,18 +175,15 @@ export function createPopulationWatch(deps: PopulationWatchDeps): PopulationWatc
       for (let i = 0; i < MAX_LANES; i++) {
         const el = labels[i]!;
         const info = infos[i];
-        if (!info || !lanes.posesAt(i, t, poses)) {
-          el.hidden = true;
-          continue;
+        if (info) point.set(heads[i * 3]!, heads[i * 3 + 1]! + 1.4, heads[i * 3 + 2]!).project(camera);
+        const hidden = !info || point.z > 1 || point.z < -1;
+        if (el.hidden !== hidden) el.hidden = hidden;
+        if (hidden || !info) continue;
+        const at = `translate(${Math.round(((point.x + 1) / 2) * w)}px, ${Math.round(((1 - point.y) / 2) * h)}px) translate(-50%, -100%)`;
+        if (placed[i] !== at) {
+          placed[i] = at;
+          el.style.transform = at;
         }
-        const o = sternum * 7;
-        point.set(poses[o]!, poses[o + 1]! + 1.4, poses[o + 2]!).project(camera);
-        if (point.z > 1 || point.z < -1) {
-          el.hidden = true;
-          continue;
-        }
-        el.hidden = false;
-        el.style.transform = `translate(${((point.x + 1) / 2) * w}px, ${((1 - point.y) / 2) * h}px) translate(-50%, -100%)`;
         if (text || el.textContent === '') el.textContent = labelText(info);
       }
     },
