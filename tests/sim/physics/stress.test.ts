@@ -25,5 +25,5 @@ describe('stress workload', () => {
     // the workload is violent: the joints do reach their limits and the spider leaves the ground
     const p = sim.sternumPosition({ x: 0, y: 0, z: 0 });
     expect(Number.isFinite(p.x + p.y + p.z)).toBe(true);
-  }, 120_000);
+  }, 600_000); // a limit for a loaded machine (145 s at load 10–13 in the full suite, 34 s alone at 7), not a timed assertion
 });
