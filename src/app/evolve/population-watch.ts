@@ -164,6 +164,8 @@ export function createPopulationWatch(deps: PopulationWatchDeps): PopulationWatc
           heads.set(poses.subarray(sternum * 7, sternum * 7 + 3), i * 3);
         }
         view.commit();
+        // Between generations (no lane shown) the ghost meshes are not drawn at all.
+        view.group.visible = infos.some((l) => l !== null);
         scene.invalidate();
       }
       // Labels: over each ghost's sternum, wherever the camera is now.
