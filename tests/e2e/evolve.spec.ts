@@ -130,6 +130,16 @@ test('a small run advances, plots its generations, replays its champion, and giv
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-champion')]);
   const downloaded = readFileSync((await download.path())!, 'utf8');
   expect(downloaded).toBe(await page.evaluate(() => window.__spider!.championFile()));
+  // The same champion file as cli train's, byte for byte (ids, genes, settings, generation,
+  // provenance, numbers); checked before the exports, so that one of them failing cannot hide it.
+  await cli;
+  const cliText = readFileSync(out, 'utf8');
+  const differs = await mathDifferences(page);
+  testInfo.annotations.push({
+    type: 'champion',
+    description: `${cliText.length} bytes, best fitness ${done.bestFitness}; byte-identical to cli train: ${downloaded === cliText}; native Math.* differences between the engines: ${differs}/2400`,
+  });
+  expect(downloaded).toBe(cliText);
 
   // Pictures to keep: the plots as PNG and CSV, and an image strip of the champion's run.
   const grab = async (selector: string, count = 1): Promise<{ name: string; bytes: Buffer }[]> => {
@@ -167,15 +177,6 @@ test('a small run advances, plots its generations, replays its champion, and giv
   expect(video!.name).toMatch(/\.webm$/);
   expect(video!.bytes.subarray(0, 4)).toEqual(Buffer.from([0x1a, 0x45, 0xdf, 0xa3]));
 
-  await cli;
-  const cliText = readFileSync(out, 'utf8');
-  const differs = await mathDifferences(page);
-  testInfo.annotations.push({
-    type: 'champion',
-    description: `${cliText.length} bytes, best fitness ${done.bestFitness}; byte-identical to cli train: ${downloaded === cliText}; native Math.* differences between the engines: ${differs}/2400`,
-  });
-  // The same champion file, byte for byte (ids, genes, settings, generation, provenance, numbers).
-  expect(downloaded).toBe(cliText);
   expectNoErrors(errors);
 });
 
