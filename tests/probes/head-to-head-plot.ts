@@ -6,6 +6,7 @@
 // run's log keeps no evalSeconds of the generations before the resume).
 // npx tsx tests/probes/head-to-head-plot.ts
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { judgeWalker, WALKER_BAR } from '../../src/evolution/walker-bar';
 
 const DIR = 'training/runs/h2h';
 const SVG = 'docs/img/head-to-head.svg';
@@ -15,7 +16,7 @@ const ARMS = [
   { key: 'supg', label: 'SUPG', colour: '#2ca02c' },
   { key: 'es', label: 'ES-HyperNEAT', colour: '#9467bd' },
 ] as const;
-const WALK_BAR_15S = 7; // src/evolution/walker-bar.ts: at least 7 units along +z at 15 s
+const WALK_BAR_15S = WALKER_BAR.distance15;
 
 interface LogLine {
   generation: number;
@@ -23,6 +24,7 @@ interface LogLine {
   bestSummary?: { distance_z_at_15s: number | null; distance_z: number };
 }
 interface Replay {
+  seconds: number;
   distance_z: number;
   distance_z_at_15s: number;
   max_abs_x: number;
@@ -80,7 +82,7 @@ function readRuns(): Run[] {
 }
 
 function svg(runs: readonly Run[]): string {
-  const W = 640;
+  const W = 680;
   const H = 400;
   const L = 56;
   const R = 150;
@@ -137,25 +139,44 @@ const f2 = (v: number) => v.toFixed(2);
 const runs = readRuns();
 writeFileSync(SVG, svg(runs));
 console.log(
-  '| arm | seed | best 15-s distance per generation | best | bar (gen) | minutes | 60-s replay: distance | sideways | vital contact s | fell |',
+  '| arm | seed | generation best, 15-s distance per generation | best | minutes | 60-s replay: at 15 s | at 60 s | sideways | vital contact s | upright s | walk bar |',
 );
-console.log('|---|---|---|---|---|---|---|---|---|---|');
+console.log('|---|---|---|---|---|---|---|---|---|---|---|');
+/** The bar's verdict in short: what fails (src/evolution/walker-bar.ts judges). */
+const verdict = (p: Replay): string => {
+  const v = judgeWalker(p);
+  if (v.passed) return 'passed';
+  const d15 = p.distance_z_at_15s;
+  const fails = [
+    d15 < WALKER_BAR.distance15 ? `< ${WALKER_BAR.distance15} at 15 s` : '',
+    p.vital_contact_s > 0 ? 'vital contact' : '',
+    p.distance_z < WALKER_BAR.ratio * d15 ? `60 s < ${WALKER_BAR.ratio}× 15 s` : '',
+    p.max_abs_x > WALKER_BAR.sidewaysFraction * p.distance_z ? 'sideways' : '',
+  ];
+  return `no: ${fails.filter((f) => f !== '').join(', ')}`;
+};
 for (const arm of ARMS)
   for (const r of runs.filter((q) => q.arm === arm.key)) {
-    const bar = r.distance.findIndex((d) => d >= WALK_BAR_15S);
     const p = r.replay;
+    const cells = p
+      ? [p.distance_z_at_15s, p.distance_z, p.max_abs_x, p.vital_contact_s, p.upright_s].map(f2).concat(verdict(p))
+      : ['–', '–', '–', '–', '–', '–'];
     console.log(
-      `| ${arm.label} | ${r.seed} | ${r.distance.map(f2).join(' ')} | ${f2(Math.max(...r.distance))} | ${bar < 0 ? 'no' : `15-s part at gen ${bar}`} | ${r.minutes.toFixed(1)} | ${p ? f2(p.distance_z) : '–'} | ${p ? f2(p.max_abs_x) : '–'} | ${p ? f2(p.vital_contact_s) : '–'} | ${p ? (p.fell ? `yes (upright ${p.upright_s.toFixed(1)} s)` : 'no') : '–'} |`,
+      `| ${arm.label} | ${r.seed} | ${r.distance.map(f2).join(' ')} | ${f2(Math.max(...r.distance))} | ${r.minutes.toFixed(1)} | ${cells.join(' | ')} |`,
     );
   }
-console.log('\n| arm | median best 15-s distance | median minutes | median 60-s distance | median sideways |');
-console.log('|---|---|---|---|---|');
+console.log(
+  '\n| arm | runs | median best 15-s distance | median minutes | median 60-s distance | median sideways | median vital contact s | walkers |',
+);
+console.log('|---|---|---|---|---|---|---|---|');
 for (const arm of ARMS) {
   const mine = runs.filter((r) => r.arm === arm.key);
   if (mine.length === 0) continue;
   const reps = mine.flatMap((r) => (r.replay ? [r.replay] : []));
+  const med = (f: (p: Replay) => number) => (reps.length ? f2(median(reps.map(f))) : '–');
+  const walkers = reps.filter((p) => judgeWalker(p).passed).length;
   console.log(
-    `| ${arm.label} | ${f2(median(mine.map((r) => Math.max(...r.distance))))} | ${median(mine.map((r) => r.minutes)).toFixed(1)} | ${reps.length ? f2(median(reps.map((p) => p.distance_z))) : '–'} | ${reps.length ? f2(median(reps.map((p) => p.max_abs_x))) : '–'} |`,
+    `| ${arm.label} | ${mine.length} | ${f2(median(mine.map((r) => Math.max(...r.distance))))} | ${median(mine.map((r) => r.minutes)).toFixed(1)} | ${med((p) => p.distance_z)} | ${med((p) => p.max_abs_x)} | ${med((p) => p.vital_contact_s)} | ${walkers} of ${reps.length} |`,
   );
 }
 console.log(`\nwrote ${SVG}`);
