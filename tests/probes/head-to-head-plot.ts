@@ -118,7 +118,7 @@ function svg(runs: readonly Run[]): string {
     const mine = runs.filter((r) => r.arm === arm.key);
     if (mine.length === 0) return;
     for (const r of mine)
-      out.push(`<path d="${path(r.distance)}" fill="none" stroke="${arm.colour}" stroke-width="0.8" opacity="0.45"/>`);
+      out.push(`<path d="${path(r.distance)}" fill="none" stroke="${arm.colour}" stroke-width="1.2" opacity="0.6"/>`);
     const n = Math.min(...mine.map((r) => r.distance.length));
     const med = Array.from({ length: n }, (_, g) => median(mine.map((r) => r.distance[g]!)));
     out.push(
