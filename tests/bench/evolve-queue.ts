@@ -14,6 +14,7 @@ import { QueueEvaluator } from '../../src/evolution/queue/queue-evaluator';
 import type { RunSettings } from '../../src/evolution/run-settings';
 import { WorkerProcess } from '../fixtures/redis/queue-worker-process';
 import { RedisServer } from '../fixtures/redis/redis-server';
+import { median } from '../../src/core/math/median';
 
 export interface QueueBenchOptions {
   readonly settings: RunSettings;
@@ -27,12 +28,6 @@ export interface QueueBenchOptions {
 }
 
 export const round3 = (x: number): number => Math.round(x * 1000) / 1000;
-
-export function median(xs: readonly number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-}
 
 /** The fitness of every job, failures named, for comparing evaluators. */
 export function fingerprint(out: Map<number, Outcome<GenomeEvaluation>>): string {

@@ -39,7 +39,8 @@ import { createNodeWorkerPool } from '../../src/evolution/node-worker-endpoint';
 import { defaultRunSettings, type RunSettings } from '../../src/evolution/run-settings';
 import { DEFAULT_STREAM_REQUEST } from '../../src/evolution/evaluation-stream';
 import type { PoolWatcher, WorkerPool } from '../../src/evolution/worker-pool';
-import { fingerprint, median, queueBench, round3 } from './evolve-queue';
+import { median } from '../../src/core/math/median';
+import { fingerprint, queueBench, round3 } from './evolve-queue';
 
 const { values } = parseArgs({
   options: {

@@ -17,6 +17,7 @@ import { RestPoseController } from '../../src/controllers/gaits/rest-pose';
 import { SineGaitController } from '../../src/controllers/gaits/sine-gait';
 import { createSpider } from '../../src/sim/physics/spider';
 import type { SensorSettings } from '../../src/sim/sensors';
+import { median } from '../../src/core/math/median';
 
 const { values } = parseArgs({
   options: { seeds: { type: 'string', default: '10' }, json: { type: 'boolean', default: false } },
@@ -89,10 +90,6 @@ const CASES: Case[] = [
   },
 ];
 
-const median = (xs: number[]) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2;
-};
 const stat = (xs: number[]) => ({ median: median(xs), min: Math.min(...xs), max: Math.max(...xs) });
 
 const rows = CASES.map((c) => {

@@ -16,14 +16,9 @@ import { SubstrateDecoder } from '../../src/core/hyperneat/decode';
 import type { Substrate } from '../../src/core/hyperneat/substrate';
 import type { NetworkData } from '../../src/core/network/network-data';
 import { RecurrentNetwork } from '../../src/core/network/recurrent-network';
+import { median } from '../../src/core/math/median';
 
 const DEFAULT_GENOME = new URL('../fixtures/thesis/WalkingChampion.genome', import.meta.url);
-
-function median(xs: number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-}
 
 const round = (x: number, d: number): number => Math.round(x * 10 ** d) / 10 ** d;
 

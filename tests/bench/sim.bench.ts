@@ -12,6 +12,7 @@ import { parseArgs } from 'node:util';
 import { createStressSpider, measureHinges, runStress, stressTargets, type StressStats } from '../fixtures/sim/stress';
 import { ACTUATED_JOINT_COUNT } from '../../src/sim/spider-api';
 import type { SpiderOptions } from '../../src/sim/physics/spider';
+import { median } from '../../src/core/math/median';
 
 const { values } = parseArgs({
   options: {
@@ -31,12 +32,6 @@ const warmup = Number(values.warmup);
 const options: SpiderOptions = {};
 if (values.iterations !== undefined) options.solverIterations = Number(values.iterations);
 if (values.substeps !== undefined) options.substeps = Number(values.substeps);
-
-function median(xs: number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-}
 
 /** One timed run; returns control steps per second and the worst limit excursion it read. */
 function timedRun(): { sps: number; violationDeg: number } {

@@ -7,6 +7,7 @@
 // npx tsx tests/probes/head-to-head-plot.ts
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { judgeWalker, WALKER_BAR } from '../../src/evolution/walker-bar';
+import { median } from '../../src/core/math/median';
 
 const DIR = 'training/runs/h2h';
 const SVG = 'docs/img/head-to-head.svg';
@@ -40,12 +41,6 @@ interface Run {
   minutes: number;
   replay: Replay | null;
 }
-
-const median = (xs: readonly number[]): number => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-};
 
 /** Wall seconds per "<arm>-s<seed>", summed over that run's train commands since its last fresh start. */
 function wallSeconds(): Map<string, number> {

@@ -5,3 +5,8 @@ export function sortedMedian(sorted: readonly number[]): number | null {
   const mid = n >> 1;
   return n % 2 === 1 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 }
+
+/** The median of values in any order (a sorted copy); NaN when there are none. */
+export function median(values: readonly number[]): number {
+  return sortedMedian([...values].sort((a, b) => a - b)) ?? Number.NaN;
+}
