@@ -85,6 +85,8 @@ export function createDriveMode(
   let experiment: ExperimentSession | null = null;
   let course: CourseSession | null = null;
   let reported = false;
+  /** What the course's HUD lines were last written for (waypoint, second, done). */
+  let courseLinesKey = '';
   /** The live show on screen now (the experiment or the course), or null while driving. */
   const showing = (): ExperimentSession | CourseSession | null =>
     experiment && core.current === experiment ? experiment : course && core.current === course ? course : null;
@@ -98,6 +100,7 @@ export function createDriveMode(
   const runCourse = (name = 'square'): void => {
     course = new CourseSession(session.allFills, name);
     reported = false;
+    courseLinesKey = '';
     core.setSession(course, 'drive');
     core.play();
     say(`Course ${name}: a pilot holds ↑ and ← / → like the keys; press any drive key to go back to driving.`);
@@ -182,8 +185,13 @@ export function createDriveMode(
           hud.setExperiment(describeResponsiveness(r));
         } else hud.setExperiment([`experiment running: ${(show.progress * 100).toFixed(0)} %`]);
       } else if (show instanceof CourseSession && !reported) {
-        reported = show.done;
-        hud.setExperiment(describeCourse(show));
+        // The lines change with the waypoint and the second; the figures scan the whole run, so not every frame.
+        const key = `${show.reached} ${Math.floor(show.time)} ${show.done}`;
+        if (key !== courseLinesKey) {
+          courseLinesKey = key;
+          reported = show.done;
+          hud.setExperiment(describeCourse(show));
+        }
       }
     },
     async restoreSlots(s) {
