@@ -115,6 +115,36 @@ export class RunLogReporter implements EvolutionReporter {
   }
 }
 
+/**
+ * The log a (resumed) run starts from: a line per generation of its history. A line already in
+ * the log for the same generation and best genome is kept as it is, so a resumed run keeps the
+ * wall times and bar verdicts of what came before; lines past the history (a generation logged
+ * but not checkpointed when the run stopped) and lines of another history are replaced.
+ */
+export function resumedLogText(history: readonly GenerationRecord[], existing: string | null): string {
+  const lines = existing === null ? [] : existing.split('\n');
+  return history
+    .map((record, i) => {
+      const line = lines[i];
+      return line !== undefined && sameGeneration(line, record) ? `${line}\n` : `${JSON.stringify(record)}\n`;
+    })
+    .join('');
+}
+
+function sameGeneration(line: string, record: GenerationRecord): boolean {
+  try {
+    const logged = JSON.parse(line) as Partial<GenerationRecord>;
+    return (
+      logged.generation === record.generation &&
+      logged.bestGenomeId === record.bestGenomeId &&
+      logged.best === record.best &&
+      logged.mean === record.mean
+    );
+  } catch {
+    return false;
+  }
+}
+
 /** The provenance source of the champion files the trainer writes (the page writes the same). */
 export const TRAIN_SOURCE = 'spider-evolution train';
 

@@ -5,7 +5,7 @@
  * and what it took: wall minutes (workers started, bar replays and all), generations, genome
  * evaluations, the walker's 15-s and 60-s distances (of the last champion judged, when none passed).
  *
- *   npm run --silent bench:walker -- --seeds N [--first-seed S] [--workers W] [--max-generations G] --json
+ *   npm run --silent bench:walker -- --seeds N [--first-seed S] [--workers W] [--max-generations G] [--resume] --json
  *
  * Prints one JSON line: {runs: [{seed, passed, minutes, generations, evaluations, distance_15s,
  * distance_60s}], passed, median_minutes}; without --json, a line per seed. `passed` counts the
@@ -14,11 +14,18 @@
  * checkpoint and log are kept in --out-dir (default runs/bench-walker/seed-S.*).
  * Defaults: --seeds 5, --first-seed 1, --workers 2, --max-generations 300.
  *
+ * --resume goes on from what --out-dir holds, so that a bench longer than a sitting can be
+ * stopped (at any time; what a generation had done is redone) and run again: a seed whose log
+ * ends in a walker is read from its log, one with a checkpoint is trained on from it
+ * (`cli train --resume`), the others start from scratch. A resumed seed's minutes are its log's
+ * (every generation's evaluation and bar-replay seconds, each generation once): the seconds its
+ * processes spent starting workers, and re-judging the champion on resuming, are not counted.
+ *
  * For a quick check that it works only (not a measurement): --test-only-population N runs the
  * recipe at another population.
  */
 import { spawn } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 
@@ -32,6 +39,7 @@ const { values } = parseArgs({
     'max-generations': { type: 'string', default: '300' },
     'out-dir': { type: 'string', default: 'runs/bench-walker' },
     json: { type: 'boolean', default: false },
+    resume: { type: 'boolean', default: false },
     'test-only-population': { type: 'string' },
   },
   strict: true,
@@ -61,24 +69,63 @@ function medianMinutes(runs: readonly WalkerRun[]): number | null {
   return Number.isFinite(m) ? Number(m.toFixed(2)) : null;
 }
 
+/** What a seed's log says of the generations it holds: their wall seconds, genomes and last bar verdict. */
+interface SeedLog {
+  generations: number;
+  seconds: number;
+  evaluations: number;
+  walker: { distance_15s: number | null; distance_60s: number | null; passed: boolean } | null;
+}
+
+function readSeedLog(path: string): SeedLog {
+  const log: SeedLog = { generations: 0, seconds: 0, evaluations: 0, walker: null };
+  for (const line of readFileSync(path, 'utf8').split('\n')) {
+    if (line.trim() === '') continue;
+    const r = JSON.parse(line) as {
+      evalSeconds?: number;
+      species: [number, number][];
+      walkerBar?: { passed: boolean; distance_15s: number | null; distance_60s: number | null; checkSeconds: number };
+    };
+    log.generations++;
+    log.seconds += (r.evalSeconds ?? 0) + (r.walkerBar?.checkSeconds ?? 0);
+    for (const [, size] of r.species) log.evaluations += size;
+    if (r.walkerBar) log.walker = r.walkerBar;
+  }
+  return log;
+}
+
+/** A seed whose log ends in a walker (or at the cap), read back without training. */
+function finishedSeed(seed: number, log: SeedLog, cap: number): WalkerRun | null {
+  if (!log.walker?.passed && log.generations < cap) return null;
+  return {
+    seed,
+    passed: log.walker?.passed ?? false,
+    minutes: Number((log.seconds / 60).toFixed(2)),
+    generations: log.generations,
+    evaluations: log.evaluations,
+    distance_15s: log.walker?.distance_15s ?? null,
+    distance_60s: log.walker?.distance_60s ?? null,
+  };
+}
+
 /** One seed: the trainer as a child process (its progress on our stderr), its --json line parsed. */
 function trainSeed(
   seed: number,
   workers: number,
   cap: number,
   outDir: string,
-  population?: number,
+  population: number | undefined,
+  earlier: SeedLog | null,
 ): Promise<WalkerRun> {
+  const out = join(outDir, `seed-${seed}.json`);
+  const from = earlier
+    ? ['--resume', join(outDir, `seed-${seed}.checkpoint.json`)]
+    : ['--task', 'walk', '--recipe', 'ours', '--seed', String(seed)];
   const args = [
     join(ROOT, 'node_modules/tsx/dist/cli.mjs'),
     join(ROOT, 'src/cli/main.ts'),
     'train',
-    '--task',
-    'walk',
-    '--recipe',
-    'ours',
-    '--seed',
-    String(seed),
+    ...from,
     '--workers',
     String(workers),
     '--generations',
@@ -87,18 +134,19 @@ function trainSeed(
     'walker',
     '--json',
     '--out',
-    join(outDir, `seed-${seed}.json`),
-    ...(population !== undefined ? ['--population', String(population)] : []),
+    out,
+    ...(population !== undefined && !earlier ? ['--population', String(population)] : []),
   ];
   return new Promise((done, fail) => {
     const child = spawn(process.execPath, args, { cwd: ROOT, stdio: ['ignore', 'pipe', 'inherit'] });
-    let out = '';
-    child.stdout.setEncoding('utf8').on('data', (d: string) => (out += d));
+    let stdout = '';
+    child.stdout.setEncoding('utf8').on('data', (d: string) => (stdout += d));
     child.on('error', fail);
     child.on('close', (code) => {
       // 0: a walker; 3: the cap came first. Anything else is a failure of the bench, not a result.
       if (code !== 0 && code !== 3) return fail(new Error(`seed ${seed}: train exited with ${code}`));
-      const s = JSON.parse(out.trim().split('\n').pop()!) as {
+      const resumedLog = earlier ? readSeedLog(join(outDir, `seed-${seed}.log.jsonl`)) : null;
+      const s = JSON.parse(stdout.trim().split('\n').pop()!) as {
         passed: boolean;
         generations: number;
         evaluations: number;
@@ -109,9 +157,9 @@ function trainSeed(
       done({
         seed,
         passed: s.passed,
-        minutes: Number((s.seconds / 60).toFixed(2)),
+        minutes: Number(((resumedLog?.seconds ?? s.seconds) / 60).toFixed(2)),
         generations: s.generations,
-        evaluations: s.evaluations,
+        evaluations: resumedLog?.evaluations ?? s.evaluations,
         distance_15s: s.distance_15s,
         distance_60s: s.distance_60s,
       });
@@ -132,7 +180,13 @@ async function main(): Promise<void> {
   mkdirSync(outDir, { recursive: true });
   const runs: WalkerRun[] = [];
   for (let seed = first; seed < first + seeds; seed++) {
-    const r = await trainSeed(seed, workers, cap, outDir, population);
+    const checkpoint = join(outDir, `seed-${seed}.checkpoint.json`);
+    const earlier =
+      values.resume && existsSync(checkpoint) ? readSeedLog(join(outDir, `seed-${seed}.log.jsonl`)) : null;
+    if (earlier) process.stderr.write(`seed ${seed}: resuming after generation ${earlier.generations - 1}\n`);
+    const r =
+      (earlier && finishedSeed(seed, earlier, cap)) ??
+      (await trainSeed(seed, workers, cap, outDir, population, earlier));
     runs.push(r);
     if (!values.json)
       process.stdout.write(

@@ -150,7 +150,11 @@ describe('train and replay, end to end', () => {
       '0',
     );
     expect(resumed.status).toBe(0);
-    expect(readFileSync(join(dir, 'w.log.jsonl'), 'utf8').trim().split('\n')).toHaveLength(2);
+    const resumedLog = readFileSync(join(dir, 'w.log.jsonl'), 'utf8').trim().split('\n');
+    expect(resumedLog).toHaveLength(2);
+    // The generation before the resume keeps its line as logged, wall time and all.
+    expect(JSON.parse(resumedLog[0]!)).toEqual(log[0]);
+    expect(JSON.parse(resumedLog[1]!).evalSeconds).toBeGreaterThan(0);
 
     const replayCommand = cliCommand(['replay', 'w.json', '--seconds', '0.5', '--json']);
     const replay = JSON.parse(execFileSync(replayCommand.file, replayCommand.args, { cwd: dir, encoding: 'utf8' }));

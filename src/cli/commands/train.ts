@@ -4,7 +4,7 @@
  * far (FILE), a checkpoint (FILE with .checkpoint.json) and the run log (FILE with .log.jsonl,
  * one JSON line per generation). Ctrl-C stops cleanly: the last finished generation is saved.
  */
-import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import type { BatchEvaluator } from '../../evolution/batch-evaluator';
 import { restoreCheckpoint } from '../../evolution/checkpoint';
@@ -22,7 +22,15 @@ import { parseStagePlan, type StagePlan } from '../../evolution/stages';
 import type { WalkerBar } from '../../evolution/walker-bar';
 import { TASK_NAMES, type TaskName } from '../../sim/tasks/registry';
 import { intArg, numberArg, parseCommandArgs, runCommand, UsageError } from '../args';
-import { ProgressReporter, RunLogReporter, SaveReporter, StageReporter, TRAIN_SOURCE } from '../train-reporters';
+import {
+  ProgressReporter,
+  RunLogReporter,
+  SaveReporter,
+  StageReporter,
+  TRAIN_SOURCE,
+  resumedLogText,
+} from '../train-reporters';
+import { writeFileAtomic } from '../atomic-file';
 import {
   UNTIL_USAGE,
   WalkerFileReporter,
@@ -270,8 +278,9 @@ export async function run(argv: string[]): Promise<number> {
     const { run, until, workers, out, timeLimitS, bar } = prepare(values);
     const started = performance.now();
     const files = runFiles(out);
-    // The log always mirrors the run's history (a resumed run rewrites what came before).
-    writeFileSync(files.log, run.history.map((r) => `${JSON.stringify(r)}\n`).join(''));
+    // The log always mirrors the run's history (a resumed run keeps the lines that match it).
+    const existingLog = run.generation > 0 && existsSync(files.log) ? readFileSync(files.log, 'utf8') : null;
+    writeFileAtomic(files.log, resumedLogText(run.history, existingLog));
     const progress = new ProgressReporter(until, run.generation);
     const goal = bar ? walkerGoal(run, bar, TRAIN_SOURCE) : null;
     const walkerFile = goal ? new WalkerFileReporter(goal, files.champion) : null;
