@@ -231,10 +231,10 @@ export interface RunSettingsOverrides {
   controller?: Partial<NetworkControllerSettings>;
   evaluation?: Partial<EvaluationSettings>;
   sensors?: StoredSensorSettings;
-  /** Fields of the task's thesis substrate to replace (e.g. a smaller maxWeight). */
   /** 'hyperneat' (default) or 'es-hyperneat', and ES-HyperNEAT's settings (method-settings.ts). */
   method?: string;
   esHyperneat?: Record<string, unknown>;
+  /** Fields of the task's thesis substrate to replace (e.g. a smaller maxWeight). */
   substrate?: Partial<Substrate>;
   spider?: SpiderOptions;
   /** 'objective' (default), 'novelty' or 'novelty+objective', and the novelty settings (search-settings.ts). */
@@ -244,8 +244,38 @@ export interface RunSettingsOverrides {
   supg?: boolean | Record<string, unknown>;
 }
 
-/** The thesis's setup for a task (its champion's substrate and NEAT settings), with overrides. */
+const OVERRIDE_KEYS = [
+  'seed',
+  'populationSize',
+  'task',
+  'neat',
+  'controller',
+  'evaluation',
+  'sensors',
+  'method',
+  'esHyperneat',
+  'substrate',
+  'spider',
+  'search',
+  'novelty',
+  'supg',
+] as const satisfies readonly (keyof RunSettingsOverrides)[];
+// Every override has its key above (a compile error names one that is missing).
+const everyOverrideKeyListed: Exclude<keyof RunSettingsOverrides, (typeof OVERRIDE_KEYS)[number]> extends never
+  ? true
+  : never = true;
+void everyOverrideKeyListed;
+
+/**
+ * The thesis's setup for a task (its champion's substrate and NEAT settings), with overrides. An
+ * override key it does not know (a settings file's typo) is refused by name rather than dropped.
+ */
 export function defaultRunSettings(task: TaskName, o: RunSettingsOverrides = {}): RunSettings {
+  const unknown = Object.keys(o).filter((k) => !(OVERRIDE_KEYS as readonly string[]).includes(k));
+  if (unknown.length > 0)
+    throw new Error(
+      `unknown setting${unknown.length > 1 ? 's' : ''} ${unknown.map((k) => `'${k}'`).join(', ')}; known: ${OVERRIDE_KEYS.join(', ')}`,
+    );
   const stand = task === 'stand';
   const neat = { ...(stand ? THESIS_STANDER_NEAT_SETTINGS : THESIS_NEAT_SETTINGS), ...o.neat };
   if (o.populationSize !== undefined) neat.populationSize = o.populationSize;

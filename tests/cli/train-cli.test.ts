@@ -91,6 +91,14 @@ describe('train: bad arguments stop before any work', () => {
     expect(cli('train', '--resume', 'cut.json', '--out', 'y.json').stderr).toMatch(/not valid JSON.*truncated/);
     expect(existsSync(join(dir, 'y.json'))).toBe(false);
   });
+
+  it('refuses a settings file with a key it does not know, naming the file and the key', () => {
+    writeFileSync(join(dir, 'typo.settings.json'), JSON.stringify({ evalution: { trials: 2 } }));
+    const r = cli('train', '--task', 'walk', '--settings', 'typo.settings.json', '--out', 'x.json');
+    expect(r.status).toBe(2);
+    expect(r.stderr).toMatch(/--settings typo\.settings\.json: unknown setting 'evalution'; known: .*evaluation/);
+    expect(existsSync(join(dir, 'x.json'))).toBe(false);
+  });
 });
 
 describe('train and replay, end to end', () => {

@@ -114,6 +114,15 @@ function readRecipe(
   }
 }
 
+/** The run's settings; what they refuse (an unknown key, a value out of range) is a usage error naming the file. */
+function settingsOf(task: TaskName, path: string | undefined, overrides: RunSettingsOverrides): RunSettings {
+  try {
+    return defaultRunSettings(task, overrides);
+  } catch (e) {
+    throw new UsageError(`${path !== undefined ? `--settings ${path}: ` : ''}${(e as Error).message}`);
+  }
+}
+
 /** A settings file's overrides, its lead-in genome files read in. */
 function readOverrides(path: string, flag: string): RunSettingsOverrides {
   let json: unknown;
@@ -212,7 +221,7 @@ function prepare(values: Record<string, string | boolean | undefined>): {
       values.recipe as string | undefined,
     );
     const seconds = values.seconds === undefined ? undefined : numberArg('seconds', values.seconds, 0, 0.1, 3600);
-    const settings: RunSettings = defaultRunSettings(task as TaskName, {
+    const settings: RunSettings = settingsOf(task as TaskName, values.settings as string | undefined, {
       ...o,
       ...methodSearchOverrides(values, o),
       seed: intArg('seed', values.seed, o.seed ?? 1, 0),
