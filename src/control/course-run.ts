@@ -10,7 +10,8 @@
  * counted as the switching experiments count it: findFalls), leg interlocks, the largest distance
  * of the sternum from the course line, and for each turn the pilot began (a waypoint reached, the
  * next one more than 45° off) the seconds until the body had turned 90° — or as far as the turn
- * asked, when it asked for less.
+ * asked, when it asked for less. The pilot stands for a moment drawn from the seed before its first
+ * ↑ (src/control/standing-start.ts), so that seeds differ.
  */
 import { LEG_COUNT } from '../core/layout/body-grid';
 import { sortedMedian } from '../core/math/median';
@@ -26,6 +27,7 @@ import { wrapAngle } from '../core/math/angles';
 import { DEFAULT_HEADING_COMMANDER, HeadingCommander, type Turn } from './heading-commander';
 import { IDLE } from '../controllers/scripted-controllers';
 import type { ControllerSwitcher } from '../controllers/switcher';
+import { standingStartSeconds } from './standing-start';
 
 export interface CourseOptions {
   /** The pilot holds no turn while the bearing is within this many degrees of the heading. */
@@ -49,7 +51,9 @@ export interface CourseSeedResult {
   turnSeconds: number[];
   /** Turns that never got there before the next waypoint or the end. */
   turnsUnfinished: number;
-  /** Mean speed along the path, units per simulated second. */
+  /** Seconds stood before the first ↑ (drawn from the seed). */
+  standSeconds: number;
+  /** Mean speed along the path from the first ↑, units per simulated second. */
   speed: number;
 }
 
@@ -74,6 +78,8 @@ export class CourseRun {
   /** The waypoint the pilot is heading for (= waypoints.length once finished). */
   next = 0;
   private readonly deadband: number;
+  /** The pilot stands until this scored time, then walks. */
+  readonly standSeconds: number;
   private readonly dt: number;
   private readonly commander = new HeadingCommander(DEFAULT_HEADING_COMMANDER);
   private readonly interlocks: InterlockDetector;
@@ -99,12 +105,13 @@ export class CourseRun {
     private readonly options: CourseOptions = {},
   ) {
     this.deadband = (options.deadbandDegrees ?? 10) * DEG;
+    this.standSeconds = standingStartSeconds(seed);
     this.episode = new Episode(IDLE, { task: 'walk' }, seed, {
       seconds: course.timeLimitSeconds,
       ignoreTaskStop: true,
     });
     this.dt = this.episode.dt;
-    this.switcher = attachSwitcher(this.episode, driverSpecs(specs) as Record<Driver, ControllerSpec>, 'walk');
+    this.switcher = attachSwitcher(this.episode, driverSpecs(specs) as Record<Driver, ControllerSpec>, 'stand');
     this.interlocks = new InterlockDetector(Math.round((options.interlockSeconds ?? 0.5) / this.dt));
     this.vital = new Uint8Array(Math.round(course.timeLimitSeconds / this.dt) + 1);
     this.line = coursePolyline(course);
@@ -160,7 +167,8 @@ export class CourseRun {
       turnSeconds: [...this.turnSeconds],
       // A turn still open when the run is over never got there.
       turnsUnfinished: this.turnsUnfinished + (this.open && this.ended ? 1 : 0),
-      speed: seconds > 0 ? this.path / seconds : 0,
+      standSeconds: this.standSeconds,
+      speed: seconds > this.standSeconds ? this.path / (seconds - this.standSeconds) : 0,
     };
   }
 
@@ -199,6 +207,10 @@ export class CourseRun {
       this.commander.reset();
       this.lastX = p.x;
       this.lastZ = p.z;
+    }
+    if (t < this.standSeconds - 1e-9) {
+      episode.headingCommand = this.commander.update(0, heading, this.dt);
+      return;
     }
     let turn: Turn = 0;
     if (this.finishedAt < 0) {

@@ -32,15 +32,17 @@ describe('experiment CLI', () => {
   it.each([
     [
       ['fly', '--stand', 'rest-pose', '--walk', 'sine-gait'],
-      /expected one experiment: responsiveness, robustness or course/,
+      /expected one experiment: responsiveness, robustness, course or turn/,
     ],
     [['responsiveness', '--walk', 'sine-gait'], /--stand FILE is required/],
     [['responsiveness', '--stand', 'rest-pose', '--walk', 'missing.genome'], /cannot read 'missing.genome'/],
     [
       ['responsiveness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--seeds', '3'],
-      /--seeds is for the robustness or course experiment/,
+      /--seeds is for the robustness, course or turn experiment/,
     ],
     [['course', '--course', 'square', '--turns'], /--turns is for the robustness experiment/],
+    [['course', '--course', 'square', '--side', 'left'], /--side is for the turn experiment/],
+    [['turn', '--side', 'up'], /--side: expected left, right or both, got 'up'/],
     [
       ['course', '--course', 'nowhere.json'],
       /--course: 'nowhere.json' is neither square nor figure8 nor a readable file/,
@@ -64,7 +66,7 @@ describe('experiment CLI', () => {
     [['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--bogus'], /Unknown option '--bogus'/],
     [
       ['responsiveness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--turn-left', 'sine-gait'],
-      /--turn-left is for the robustness or course experiment/,
+      /--turn-left is for the robustness, course or turn experiment/,
     ],
     [
       ['robustness', '--stand', 'rest-pose', '--walk', 'sine-gait', '--turn-right', 'missing.json'],

@@ -19,6 +19,17 @@ describe('course run', () => {
     expect(runCourse(line(2, 20), specs, 1)).toEqual(r); // a pure function of its inputs
   });
 
+  it('stands a moment drawn from the seed before walking, so seeds are different runs', () => {
+    const [a, b] = [1, 2].map((seed) => runCourse(line(2, 20), specs, seed));
+    for (const r of [a!, b!]) {
+      expect(r.standSeconds).toBeGreaterThanOrEqual(0.5);
+      expect(r.standSeconds).toBeLessThanOrEqual(2);
+      expect(r.seconds).toBeGreaterThan(r.standSeconds);
+    }
+    expect(a!.standSeconds).not.toBe(b!.standSeconds);
+    expect(a!.seconds).not.toBe(b!.seconds);
+  });
+
   it('reports an unfinished course when time runs out', () => {
     const r = runCourse(line(50, 2), specs, 1);
     expect(r.finished).toBe(false);

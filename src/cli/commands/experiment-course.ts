@@ -7,7 +7,8 @@ import { fileURLToPath } from 'node:url';
 import { BUILT_IN_COURSES, type Course, parseCourse } from '../../control/course';
 import { type CourseResult, runCourseExperiment } from '../../control/course-run';
 import { type ControllerSet, type Driver, TURN_ROLES } from '../../control/drivers';
-import { intArg, numberArg, UsageError } from '../args';
+import { numberArg, UsageError } from '../args';
+import { runAndReport, seedRange } from './experiment-output';
 
 const bundled = (role: Driver) => fileURLToPath(new URL(`../../../public/genomes/${role}.json`, import.meta.url));
 
@@ -71,16 +72,14 @@ export function runCourseCommand(values: Record<string, string | boolean | undef
   const name = values.course;
   if (typeof name !== 'string') throw new UsageError('experiment course needs --course square|figure8|FILE');
   const course = loadCourse(name);
-  const started = performance.now();
-  const r = runCourseExperiment(
-    course,
-    specs,
-    intArg('seeds', values.seeds, 10, 1, 10_000),
-    intArg('first-seed', values['first-seed'], 1, 0),
-    { deadbandDegrees: numberArg('deadband', values.deadband, 10, 0, 90) },
+  const { seeds, firstSeed } = seedRange(values);
+  runAndReport(
+    values,
+    () =>
+      runCourseExperiment(course, specs, seeds, firstSeed, {
+        deadbandDegrees: numberArg('deadband', values.deadband, 10, 0, 90),
+      }),
+    print,
   );
-  const wall = (performance.now() - started) / 1000;
-  if (values.json) process.stdout.write(`${JSON.stringify({ ...r, wallSeconds: wall })}\n`);
-  else print(r, wall);
   return 0;
 }

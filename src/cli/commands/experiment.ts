@@ -20,8 +20,9 @@ import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrat
 import { parseAnyGenome } from '../../evolution/genome-files';
 import { intArg, numberArg, parseCommandArgs, runCommand, UsageError } from '../args';
 import { BUNDLED_GENOMES, runCourseCommand } from './experiment-course';
+import { runTurnCommand } from './experiment-turn';
 
-const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustness|course --stand FILE --walk FILE
+const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustness|course|turn --stand FILE --walk FILE
   FILE: a genome file (.json), a MultiNEAT genome text file, or rest-pose / sine-gait
   [--stand-substrate F] [--walk-substrate F]   substrate dumps for MultiNEAT genomes (default: the thesis's)
   [--stand-activations K] [--walk-activations K] network activations per step (MultiNEAT default 4 / 8)
@@ -34,10 +35,12 @@ const USAGE = `usage: npm run --silent cli -- experiment responsiveness|robustne
   robustness:     [--seeds N (10)] [--first-seed S (1)] [--minutes M (5)] [--solo-seconds T (60)]
                   [--turns: switch among stand, walk, walk turning left / right instead of alternating]
   course:         --course square|figure8|FILE [--seeds N (10)] [--first-seed S (1)] [--deadband DEG (10)]
-                  (--stand/--walk default to the bundled public/genomes/stand.json and walk.json)
+  turn:           walk straight 4 s, then hold the turn until 90°: [--seeds N (10)] [--first-seed S (1)]
+                  [--side left|right|both (both)] [--limit T (8): seconds the turn may take]
+                  (course and turn: --stand/--walk default to the bundled public/genomes/stand.json and walk.json)
   [--turn-left FILE] [--turn-right FILE]  turning controllers: each drives while its turn is held in
-                  walking (robustness --turns, course); one side alone turns the other way mirrored;
-                  without any the walker turns by the heading command alone. course: the bundled
+                  walking (robustness --turns, course, turn); one side alone turns the other way mirrored;
+                  without any the walker turns by the heading command alone. course, turn: the bundled
                   public/genomes/turn-*.json when present. none: without that side (and no mirror)
   [--json]                  one JSON line instead of tables`;
 
@@ -219,6 +222,8 @@ export async function run(argv: string[]): Promise<number> {
         course: { type: 'string' },
         turns: { type: 'boolean' },
         deadband: { type: 'string' },
+        side: { type: 'string' },
+        limit: { type: 'string' },
         json: { type: 'boolean' },
         help: { type: 'boolean', short: 'h' },
       },
@@ -230,23 +235,26 @@ export async function run(argv: string[]): Promise<number> {
       return 0;
     }
     const kind = positionals[0];
-    if (positionals.length !== 1 || (kind !== 'responsiveness' && kind !== 'robustness' && kind !== 'course')) {
-      throw new UsageError(`expected one experiment: responsiveness, robustness or course\n${USAGE}`);
+    const kinds = ['responsiveness', 'robustness', 'course', 'turn'];
+    if (positionals.length !== 1 || !kinds.includes(kind!)) {
+      throw new UsageError(`expected one experiment: responsiveness, robustness, course or turn\n${USAGE}`);
     }
     const only = (flags: string[], where: string) => {
       for (const flag of flags)
         if (values[flag] !== undefined) throw new UsageError(`--${flag} is for the ${where} experiment`);
     };
     if (kind !== 'course') only(['course', 'deadband'], 'course');
+    if (kind !== 'turn') only(['side', 'limit'], 'turn');
     if (kind !== 'robustness') only(['turns', 'minutes', 'solo-seconds'], 'robustness');
     if (kind !== 'responsiveness')
       only(['cycles', 'phase-seconds', 'speed', 'speed-window', 'hold', 'seed'], 'responsiveness');
-    if (kind === 'responsiveness') only(['seeds', 'first-seed'], 'robustness or course');
-    if (kind === 'responsiveness') only(['turn-left', 'turn-right'], 'robustness or course');
-    if (kind === 'course') {
+    if (kind === 'responsiveness') only(['seeds', 'first-seed'], 'robustness, course or turn');
+    if (kind === 'responsiveness') only(['turn-left', 'turn-right'], 'robustness, course or turn');
+    if (kind === 'course' || kind === 'turn') {
       const withBundled: Values = { ...values };
       for (const [role, path] of Object.entries(BUNDLED_GENOMES)) withBundled[role] ??= path;
-      return runCourseCommand(values, loadControllers(withBundled));
+      const controllers = loadControllers(withBundled);
+      return kind === 'course' ? runCourseCommand(values, controllers) : runTurnCommand(values, controllers);
     }
     choice('recurrent', values.recurrent, ['flush', 'keep'] as const);
     choice('heading', values.heading, ['world', 'takeover'] as const);
