@@ -1,6 +1,7 @@
 // The live course in drive mode: which slots the pilot drives with (the slots' own rule), and the
 // session stepping the course pilot with the HUD's read-outs.
 import { describe, expect, it } from 'vitest';
+import { standingStartSeconds } from '../../../src/control/standing-start';
 import { scriptedFill, SLOT_NAMES, type SlotFill, type SlotName } from '../../../src/app/drive/champion-slots';
 import { CourseSession, courseControllers, describeCourse } from '../../../src/app/drive/course-session';
 import { SCRIPTED_CONTROLLERS } from '../../../src/controllers/scripted-controllers';
@@ -39,13 +40,17 @@ describe('CourseSession', () => {
     const s = new CourseSession(standIns(), 'square');
     expect(s.course.name).toBe('square');
     expect(s.courseLine.length).toBe(2 * (s.course.waypoints.length + 1)); // from the start (0, 0)
-    for (let i = 0; i < 120; i++) s.step(); // the preparation second, then one scored second
-    expect(s.time).toBeCloseTo(2, 6);
+    // The preparation second, the pilot's standing start (drawn from the seed), one second of walking.
+    const stand = Math.round(standingStartSeconds(1) * 60);
+    for (let i = 0; i < 60 + stand; i++) s.step();
+    expect(s.controllerName).toBe('stand');
+    for (let i = 0; i < 60; i++) s.step();
+    expect(s.time).toBeCloseTo((120 + stand) / 60, 6);
     expect(s.controllerName).toBe('walk');
     expect(s.slotLabel('walk')).toBe('sine gait (stand-in)');
     expect(s.health()).toBeNull();
     expect(s.done).toBe(false);
-    expect(describeCourse(s)[0]).toMatch(/^course square running: 0\/4 waypoints, 1 s$/);
+    expect(describeCourse(s)[0]).toBe(`course square running: 0/4 waypoints, ${((60 + stand) / 60).toFixed(0)} s`);
     expect(s.distance()).toBeGreaterThan(0.05); // the sine gait walks
     s.reset();
     expect(s.time).toBe(0);
