@@ -110,8 +110,9 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
     if (status === 'idle') return history.length > 0 ? `Reset.` : 'Choose settings and press Start.';
     if (status === 'done' && walker)
       return `done · a walker: generation ${walker.generation}'s champion passes the walk bar${bestText}`;
-    const under =
-      status === 'running' ? ` · evaluating generation ${history.length} (${progress.done}/${progress.total})` : '';
+    // Until the workers report the batch's size there is nothing to count yet.
+    const counts = progress.total > 0 ? `${progress.done}/${progress.total}` : 'starting';
+    const under = status === 'running' ? ` · evaluating generation ${history.length} (${counts})` : '';
     return `${status} · ${history.length}${of} generations done${bestText}${under}`;
   };
   const elapsed = (): number => elapsedBefore + (runningSince === null ? 0 : (performance.now() - runningSince) / 1000);
