@@ -18,11 +18,9 @@ import { makeCheckpoint } from '../../../src/evolution/checkpoint';
 import * as genomeHandler from '../../../src/evolution/evaluate-genome';
 import type { GenomeEvaluation, GenomeJob } from '../../../src/evolution/evaluate-genome';
 import { EvolutionRun, evolve, type GenomeEvaluator } from '../../../src/evolution/evolution-run';
-import { InProcessEndpoint } from '../../../src/evolution/in-process-endpoint';
 import { defaultRunSettings, type RunSettings } from '../../../src/evolution/run-settings';
 import { SerialEvaluator } from '../../../src/evolution/serial-evaluator';
-import { WorkerPool } from '../../../src/evolution/worker-pool';
-import { jobHandlers } from '../../../workers/registry';
+import { inProcessGenomePool } from '../../fixtures/in-process-pool';
 
 const SEED = 777;
 const POPULATION = 8;
@@ -44,16 +42,6 @@ function serial(settings: RunSettings): GenomeEvaluator {
     },
     () => genomeHandler.setup(settings),
   );
-}
-
-/** A real WorkerPool whose "workers" run the production registry in this thread. */
-function inProcessPool(settings: RunSettings, workers: number): GenomeEvaluator {
-  return new WorkerPool<GenomeJob, GenomeEvaluation, RunSettings>({
-    factory: () => new InProcessEndpoint(jobHandlers),
-    size: workers,
-    handler: 'genome',
-    context: settings,
-  });
 }
 
 let reference = '';
@@ -102,7 +90,7 @@ describe('EvolutionSession', () => {
   });
 
   it('over a worker pool: runs to the target with events per generation, and matches a direct EvolutionRun', async () => {
-    const session = new EvolutionSession({ createEvaluator: inProcessPool, workers: 2 });
+    const session = new EvolutionSession({ createEvaluator: inProcessGenomePool, workers: 2 });
     const seen = collect(session);
     await session.start(SETTINGS, GENERATIONS);
     await session.settled();

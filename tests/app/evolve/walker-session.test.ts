@@ -7,14 +7,12 @@ import { EvolutionSession } from '../../../src/app/evolve/evolution-session';
 import * as genomeHandler from '../../../src/evolution/evaluate-genome';
 import type { GenomeEvaluation, GenomeJob } from '../../../src/evolution/evaluate-genome';
 import type { GenomeEvaluator } from '../../../src/evolution/evolution-run';
-import { InProcessEndpoint } from '../../../src/evolution/in-process-endpoint';
 import { defaultRunSettings, type RunSettings } from '../../../src/evolution/run-settings';
 import { SerialEvaluator } from '../../../src/evolution/serial-evaluator';
 import { WALKER_BAR, type WalkerBar, type WalkerBarResult } from '../../../src/evolution/walker-bar';
 import type { WalkerBarJob } from '../../../src/evolution/walker-bar-job';
 import { poolBarChecker, type WalkerCheck } from '../../../src/evolution/walker-goal';
-import { WorkerPool } from '../../../src/evolution/worker-pool';
-import { jobHandlers } from '../../../workers/registry';
+import { inProcessPool } from '../../fixtures/in-process-pool';
 
 const SETTINGS = defaultRunSettings('walk', {
   seed: 5,
@@ -36,15 +34,7 @@ const serial = (s: RunSettings): GenomeEvaluator =>
     () => genomeHandler.setup(s),
   );
 const barPool = (bar?: WalkerBar) => () =>
-  poolBarChecker(
-    new WorkerPool<WalkerBarJob, WalkerBarResult, null>({
-      factory: () => new InProcessEndpoint(jobHandlers),
-      size: 1,
-      handler: 'walker-bar',
-      context: null,
-    }),
-    bar,
-  );
+  poolBarChecker(inProcessPool<WalkerBarJob, WalkerBarResult, null>('walker-bar', null, 1), bar);
 
 function session(bar?: WalkerBar): { s: EvolutionSession; checks: { check: WalkerCheck; passed: boolean }[] } {
   const s = new EvolutionSession({ createEvaluator: serial, createBarChecker: barPool(bar), workers: 1 });
