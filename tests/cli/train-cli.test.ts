@@ -469,7 +469,41 @@ describe('train and replay, end to end', () => {
       'n3.json',
     );
     expect(bad.status).toBe(2);
-    expect(bad.stderr).toMatch(/may change only 'task', 'evaluation' and 'controller', not 'neat'/);
+    expect(bad.stderr).toMatch(/may change only 'task', 'evaluation' and 'controller' \(.*\), not 'neat'/);
+    // With stages: a curriculum from the checkpoint on, moving on by its rules.
+    writeFileSync(
+      join(dir, 'stage-plan.json'),
+      JSON.stringify({
+        task: { seconds: 0.3 },
+        stages: [
+          { name: 'first', until: { maxGenerations: 1 } },
+          { name: 'second', task: { seconds: 0.25 } },
+        ],
+      }),
+    );
+    const plan = cli(
+      'train',
+      '--resume',
+      'n.checkpoint.json',
+      '--next-stage',
+      'stage-plan.json',
+      '--generations',
+      '3',
+      '--workers',
+      '0',
+      '--out',
+      'n4.json',
+    );
+    expect(plan.stderr).toMatch(/stage 1 'first' ends after generation 1 .*; stage 2\/2 'second' begins/);
+    expect(plan.status).toBe(0);
+    const planned = JSON.parse(readFileSync(join(dir, 'n4.checkpoint.json'), 'utf8'));
+    expect(planned.stages).toMatchObject({ index: 1, enteredAt: 2 });
+    expect(planned.settings.task.seconds).toBe(0.25);
+    expect(planned.history.map((h: { stage?: { name: string } }) => h.stage?.name)).toEqual([
+      undefined,
+      'first',
+      'second',
+    ]);
     writeFileSync(join(dir, 'stage-task.json'), JSON.stringify({ task: { task: 'stand' } }));
     expect(
       cli(

@@ -56,7 +56,8 @@ const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--popul
                    stand-rest-switch.settings.json) or thesis (none; also the default)
   --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)
   --next-stage FILE  with --resume: go on under new { task, evaluation, controller } overrides (a
-                   curriculum stage, e.g. longer episodes); the champion so far is forgotten, the rest carries on
+                   curriculum stage, e.g. longer episodes); the champion so far is forgotten, the rest carries on;
+                   with "stages", the run moves through them from here by their rules
 ${METHOD_SEARCH_USAGE}
 ${QUEUE_USAGE}
 ${UNTIL_USAGE}`;
@@ -146,14 +147,18 @@ function nextStage(run: EvolutionRun, path: string): EvolutionRun {
     throw new UsageError(
       `--next-stage: this run moves through its recipe's ${run.stage.plan.length} stages by itself (it is in '${run.stage.plan[run.stage.index]!.name}'; --next-stage can follow the last)`,
     );
-  const o = readOverrides(path, '--next-stage') as Record<string, unknown>;
+  const { stages, ...o } = readOverrides(path, '--next-stage') as Record<string, unknown>;
   const extra = Object.keys(o).filter((k) => k !== 'task' && k !== 'evaluation' && k !== 'controller');
   if (extra.length > 0)
     throw new UsageError(
-      `--next-stage ${path}: a stage may change only 'task', 'evaluation' and 'controller', not ${extra.map((k) => `'${k}'`).join(', ')}`,
+      `--next-stage ${path}: a stage may change only 'task', 'evaluation' and 'controller' (and list 'stages' to move through from there), not ${extra.map((k) => `'${k}'`).join(', ')}`,
     );
   try {
-    return run.nextStage(o as StageOverrides);
+    const next = run.nextStage(o as StageOverrides);
+    // A curriculum from here: its first stage is these settings, its later ones move on by their rules.
+    if (stages !== undefined)
+      next.staged({ plan: parseStagePlan(stages, 'stages'), index: 0, enteredAt: next.generation });
+    return next;
   } catch (e) {
     throw new UsageError(`--next-stage ${path}: ${(e as Error).message}`);
   }
