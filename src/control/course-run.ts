@@ -24,7 +24,7 @@ import { type Course, coursePolyline, distanceToPolyline } from './course';
 import { findFalls } from './falls';
 import { attachSwitcher } from '../controllers/episode-switcher';
 import { wrapAngle } from '../core/math/angles';
-import { DEFAULT_HEADING_COMMANDER, HeadingCommander, type Turn } from './heading-commander';
+import { HeadingCommander, type Turn, commanderSettingsFor } from './heading-commander';
 import { IDLE } from '../controllers/scripted-controllers';
 import type { ControllerSwitcher } from '../controllers/switcher';
 import { standingStartSeconds } from './standing-start';
@@ -81,7 +81,7 @@ export class CourseRun {
   /** The pilot stands until this scored time, then walks. */
   readonly standSeconds: number;
   private readonly dt: number;
-  private readonly commander = new HeadingCommander(DEFAULT_HEADING_COMMANDER);
+  private readonly commander = new HeadingCommander();
   private readonly interlocks: InterlockDetector;
   private readonly legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
   private readonly vital: Uint8Array;
@@ -225,8 +225,11 @@ export class CourseRun {
       this.turnSeconds.push(t - open.start);
       this.open = null;
     }
-    // A turning controller takes the turn when there is one: a switch is a takeover, so the command restarts.
-    if (this.finishedAt < 0 && this.switcher.switchTo(driverFor(this.specs, 'walk', turn))) this.commander.reset();
+    // A turning controller takes the turn when there is one: a switch is a takeover, so the command
+    // restarts, moving as the incoming controller was trained to follow it.
+    const driver = driverFor(this.specs, 'walk', turn);
+    if (this.finishedAt < 0 && this.switcher.switchTo(driver))
+      this.commander.reset(commanderSettingsFor(this.specs[driver]));
     episode.headingCommand = this.commander.update(turn, heading, this.dt);
   }
 }

@@ -8,6 +8,7 @@
  * heading then (controller heading 'takeover').
  */
 import { wrapAngle } from '../core/math/angles';
+import type { ControllerSpec } from '../controllers/controller-spec';
 
 export type Turn = -1 | 0 | 1;
 
@@ -23,6 +24,18 @@ export const DEFAULT_HEADING_COMMANDER: HeadingCommanderSettings = Object.freeze
   maxLead: Math.PI / 3, // 60°
 });
 
+const DEG = Math.PI / 180;
+
+/**
+ * How a held key moves the command for the controller that drives: as in the task it was evolved
+ * on (ControllerSpec.command), else as the drive keys move it (DEFAULT_HEADING_COMMANDER).
+ */
+export function commanderSettingsFor(spec: Pick<ControllerSpec, 'command'> | undefined): HeadingCommanderSettings {
+  const c = spec?.command;
+  if (!c) return DEFAULT_HEADING_COMMANDER;
+  return { rate: c.rateDegrees * DEG, maxLead: (c.maxLeadDegrees ?? 180) * DEG };
+}
+
 export class HeadingCommander {
   /** The command to hand the episode (radians since the takeover). */
   command = 0;
@@ -32,13 +45,22 @@ export class HeadingCommander {
   /** False from a reset until the first update, which takes the heading then as the start. */
   private started = false;
 
-  constructor(readonly settings: HeadingCommanderSettings = DEFAULT_HEADING_COMMANDER) {
-    if (!(settings.rate > 0) || !(settings.maxLead > 0))
-      throw new Error('heading commander: rate and maxLead must be positive');
+  private current: HeadingCommanderSettings;
+
+  constructor(settings: HeadingCommanderSettings = DEFAULT_HEADING_COMMANDER) {
+    this.current = checked(settings);
   }
 
-  /** A takeover: the command restarts from 0 at the heading the body has now. */
-  reset(): void {
+  get settings(): HeadingCommanderSettings {
+    return this.current;
+  }
+
+  /**
+   * A takeover: the command restarts from 0 at the heading the body has now, moving from here as
+   * `settings` say (the incoming controller's: commanderSettingsFor); absent: as before.
+   */
+  reset(settings?: HeadingCommanderSettings): void {
+    if (settings) this.current = checked(settings);
     this.command = 0;
     this.started = false;
     this.turned = 0;
@@ -60,11 +82,17 @@ export class HeadingCommander {
     }
     this.turned += wrapAngle(heading - this.last);
     this.last = heading;
-    let c = this.command + turn * this.settings.rate * dt;
-    const lead = this.settings.maxLead;
+    let c = this.command + turn * this.current.rate * dt;
+    const lead = this.current.maxLead;
     if (c > this.turned + lead) c = Math.max(this.command, this.turned + lead);
     else if (c < this.turned - lead) c = Math.min(this.command, this.turned - lead);
     this.command = c;
     return c;
   }
+}
+
+function checked(settings: HeadingCommanderSettings): HeadingCommanderSettings {
+  if (!(settings.rate > 0) || !(settings.maxLead > 0))
+    throw new Error('heading commander: rate and maxLead must be positive');
+  return settings;
 }

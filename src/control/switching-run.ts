@@ -11,7 +11,7 @@ import { LEG_COUNT } from '../core/layout/body-grid';
 import { Episode, type EpisodeEnd, type EpisodeOptions } from '../sim/episode';
 import { resolveSpiderOptions } from '../sim/physics/options';
 import type { Vec3Out } from '../sim/spider-api';
-import { HeadingCommander, type Turn } from './heading-commander';
+import { HeadingCommander, type Turn, commanderSettingsFor } from './heading-commander';
 import { InterlockDetector } from '../sim/interlock';
 import type { ControllerSpec } from '../controllers/controller-spec';
 import { attachSwitcher } from '../controllers/episode-switcher';
@@ -132,7 +132,7 @@ export class SwitchingRun {
     const phase = this.schedule[this.phaseIdx]!;
     // A switch (or the scored phase's start) is a takeover: the command starts again from 0.
     const driver = driverFor(this.controllers, phase.role, phase.turn ?? 0);
-    if (this.switcher.switchTo(driver) || k === 0) this.commander.reset();
+    if (this.switcher.switchTo(driver) || k === 0) this.commander.reset(commanderSettingsFor(this.controllers[driver]));
     if (this.turns) {
       ep.headingCommand = this.commander.update(phase.turn ?? 0, ep.heading(), this.dt);
     }

@@ -21,7 +21,7 @@ import { Episode } from '../sim/episode';
 import { InterlockDetector } from '../sim/interlock';
 import { type ControllerSet, type Driver, driverFor, driverLabels, driverSpecs } from './drivers';
 import { findFalls } from './falls';
-import { HeadingCommander, type Turn } from './heading-commander';
+import { HeadingCommander, type HeadingCommanderSettings, type Turn, commanderSettingsFor } from './heading-commander';
 import { meanWalkingSpeed } from './speed';
 import { standingStartSeconds } from './standing-start';
 
@@ -34,6 +34,8 @@ export interface WalkingTurnOptions {
   readonly limitSeconds?: number;
   /** The speed windows' length, seconds. */
   readonly speedWindowSeconds?: number;
+  /** How the held key moves the heading command (default: as the turning controller was trained to follow it). */
+  readonly commander?: HeadingCommanderSettings;
 }
 
 export interface WalkingTurnSeed {
@@ -41,6 +43,8 @@ export interface WalkingTurnSeed {
   side: TurnSide;
   /** Seconds from the key to 90° turned; null if not within the limit. */
   turn90Seconds: number | null;
+  /** Degrees turned towards the side from the key to 90° or the limit (unwrapped). */
+  turnedDegrees: number;
   /** Mean walking speed over the straight walk's last 2 s (units per second). */
   straightSpeed: number;
   /** Mean walking speed from the key to 90° (or to the limit). */
@@ -71,7 +75,7 @@ export function runWalkingTurn(
   });
   const dt = episode.dt;
   const switcher = attachSwitcher(episode, driverSpecs(controllers) as Record<Driver, ControllerSpec>, 'stand');
-  const commander = new HeadingCommander();
+  const commander = new HeadingCommander(options.commander);
   const interlocks = new InterlockDetector(Math.round(0.5 / dt));
   const legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
   const steps = Math.round((stand + straight + limit) / dt);
@@ -82,16 +86,14 @@ export function runWalkingTurn(
   const turn: Turn = side === 'left' ? 1 : -1;
   const p = { x: 0, y: 0, z: 0 };
   let n = 0; // scored steps done; position sample k is after k steps
-  let startHeading = 0;
   let reached = -1;
+  let turnedSoFar = 0;
+  let lastHeading = 0;
   while (!episode.done) {
     if (episode.phase === 'scored') {
       const heading = episode.heading();
-      if (n === walkStep && switcher.switchTo('walk')) commander.reset();
-      if (n === keyStep) {
-        startHeading = heading;
-        if (switcher.switchTo(driverFor(controllers, 'walk', turn))) commander.reset();
-      }
+      const driver = n >= walkStep ? driverFor(controllers, 'walk', n >= keyStep ? turn : 0) : 'stand';
+      if (switcher.switchTo(driver)) commander.reset(options.commander ?? commanderSettingsFor(controllers[driver]));
       episode.headingCommand = commander.update(n >= keyStep ? turn : 0, heading, dt);
       if (n === 0) {
         episode.spider.sternumPosition(p);
@@ -108,7 +110,10 @@ export function runWalkingTurn(
     vital[n - 1] = episode.spider.vitalContact() ? 1 : 0;
     episode.spider.readLegLegContacts(legLeg);
     interlocks.step(legLeg);
-    if (n > keyStep && turn * wrapAngle(episode.heading() - startHeading) >= QUARTER) {
+    const heading = episode.heading();
+    if (n > keyStep) turnedSoFar += turn * wrapAngle(heading - lastHeading);
+    lastHeading = heading;
+    if (n > keyStep && turnedSoFar >= QUARTER) {
       reached = n;
       break; // the turn is what is measured; the course and robustness runs go on for longer
     }
@@ -121,6 +126,7 @@ export function runWalkingTurn(
     seed,
     side,
     turn90Seconds: reached >= 0 ? (reached - keyStep) * dt : null,
+    turnedDegrees: turnedSoFar / DEG,
     straightSpeed,
     turnSpeed,
     relativeSpeed: straightSpeed > 0 ? turnSpeed / straightSpeed : 0,

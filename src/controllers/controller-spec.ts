@@ -23,6 +23,29 @@ export interface ControllerSpec {
   create(joints: JointRanges): Controller;
   /** The sensor settings it was evolved with; absent: the episode's own. */
   readonly sensors?: SensorSettings;
+  /** How the heading command moved in the task it was evolved on; absent: it was not evolved to one. */
+  readonly command?: TrainedCommand;
+}
+
+/**
+ * The heading command a controller was evolved to follow (its walk task's `steer` schedule): the
+ * rate, degrees per second, and the most it ran ahead of the turn made. A turning controller sees
+ * its heading error through the yaw input, so it is commanded as it was trained: one evolved at
+ * 24°/s with the command at most 60° ahead may turn the wrong way when asked for 60° at once.
+ */
+export interface TrainedCommand {
+  readonly rateDegrees: number;
+  readonly maxLeadDegrees?: number;
+}
+
+/** The command a genome file's task trained it to (its `steer` block), or none. */
+function trainedCommand(task: Record<string, unknown> | undefined): TrainedCommand | undefined {
+  const steer = task?.steer as { turnRateDegrees?: unknown; maxLeadDegrees?: unknown } | undefined;
+  if (typeof steer?.turnRateDegrees !== 'number') return undefined;
+  return {
+    rateDegrees: steer.turnRateDegrees,
+    ...(typeof steer.maxLeadDegrees === 'number' ? { maxLeadDegrees: steer.maxLeadDegrees } : {}),
+  };
 }
 
 /** A spec over an evolved network, with the size of the decoded network. */
@@ -52,11 +75,16 @@ export function genomeSpec(
 /** A genome file's controller: its settings (with overrides), and its sensors when it records them. */
 export function genomeFileSpec(
   label: string,
-  file: Pick<GenomeFile, 'genome' | 'substrate' | 'controller' | 'sensors' | 'method' | 'esHyperneat' | 'supg'>,
+  file: Pick<
+    GenomeFile,
+    'genome' | 'substrate' | 'controller' | 'sensors' | 'method' | 'esHyperneat' | 'supg' | 'task'
+  >,
   overrides: Partial<NetworkControllerSettings> = {},
 ): GenomeSpec {
   // A file's sensors (when it records them) fill in the defaults it was evolved with.
   const sensors = file.sensors ? { ...DEFAULT_SENSOR_SETTINGS, ...file.sensors } : undefined;
   // Rebuilt with the method and SUPGs the file records (absent: the fixed substrate, none).
-  return genomeSpec(label, file.genome, file.substrate, { ...file.controller, ...overrides }, sensors, file);
+  const spec = genomeSpec(label, file.genome, file.substrate, { ...file.controller, ...overrides }, sensors, file);
+  const command = trainedCommand(file.task);
+  return command ? { ...spec, command } : spec;
 }

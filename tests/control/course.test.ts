@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { FIGURE8, SQUARE, coursePolyline, distanceToPolyline, parseCourse } from '../../src/control/course';
-import { HeadingCommander } from '../../src/control/heading-commander';
+import { DEFAULT_HEADING_COMMANDER, HeadingCommander, commanderSettingsFor } from '../../src/control/heading-commander';
 import { wrapAngle } from '../../src/core/math/angles';
 
 const DEG = Math.PI / 180;
@@ -58,5 +58,20 @@ describe('HeadingCommander', () => {
     expect(h.turnedSinceTakeover).toBeCloseTo(100 * DEG, 9);
     expect(h.command).toBeCloseTo(145 * DEG, 9);
     expect(wrapAngle(-170 * DEG - 170 * DEG)).toBeCloseTo(20 * DEG, 12);
+  });
+
+  it('commands a controller as it was trained: its steer rate and lead, else the keys', () => {
+    expect(commanderSettingsFor(undefined)).toBe(DEFAULT_HEADING_COMMANDER);
+    expect(commanderSettingsFor({})).toBe(DEFAULT_HEADING_COMMANDER);
+    const trained = commanderSettingsFor({ command: { rateDegrees: 24, maxLeadDegrees: 30 } });
+    expect(trained.rate).toBeCloseTo(24 * DEG, 12);
+    expect(trained.maxLead).toBeCloseTo(30 * DEG, 12);
+    expect(commanderSettingsFor({ command: { rateDegrees: 24 } }).maxLead).toBeCloseTo(Math.PI, 12);
+    // A takeover may change how the command moves from then on.
+    const h = new HeadingCommander();
+    h.reset(trained);
+    for (let i = 0; i < 10; i++) h.update(1, 0.5 + i * 0.1, dt); // the body turns faster than asked
+    expect(h.command).toBeCloseTo(24 * DEG, 12);
+    expect(() => h.reset({ rate: 0, maxLead: 1 })).toThrow(/positive/);
   });
 });

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { runWalkingTurn, runWalkingTurnExperiment } from '../../src/control/walking-turn';
 import { genomeFileSpec } from '../../src/controllers/controller-spec';
+import { mirroredSpec } from '../../src/controllers/mirror';
 import { SCRIPTED_CONTROLLERS } from '../../src/controllers/scripted-controllers';
 import { parseGenomeFile } from '../../src/evolution/genome-files';
 
@@ -9,6 +10,18 @@ const bundled = (name: string) => {
   const path = new URL(`../../public/genomes/${name}.json`, import.meta.url);
   return genomeFileSpec(name, parseGenomeFile(readFileSync(path, 'utf8'), path.pathname));
 };
+
+describe('a controller commanded as it was trained', () => {
+  it("carries its genome file's steer rate and lead, and its mirror keeps them", () => {
+    const path = new URL('../../public/genomes/walk.json', import.meta.url);
+    const file = parseGenomeFile(readFileSync(path, 'utf8'), 'walk.json');
+    expect(genomeFileSpec('walk', file).command).toBeUndefined(); // the walker followed no schedule
+    const steer = { ...(file.task!.steer as object), turnRateDegrees: 24, maxLeadDegrees: 60 };
+    const turner = genomeFileSpec('turn', { ...file, task: { ...file.task, steer } });
+    expect(turner.command).toEqual({ rateDegrees: 24, maxLeadDegrees: 60 });
+    expect(mirroredSpec(turner).command).toEqual(turner.command);
+  });
+});
 
 describe('the walking turn', () => {
   const set = { stand: bundled('stand'), walk: bundled('walk') };

@@ -11,7 +11,7 @@ import type { Controller } from '../../sim/controller';
 import { attachSwitcher, episodeController } from '../../controllers/episode-switcher';
 import { IDLE } from '../../controllers/scripted-controllers';
 import type { ControllerSwitcher, IncomingState } from '../../controllers/switcher';
-import { HeadingCommander, type Turn } from '../../control/heading-commander';
+import { HeadingCommander, type Turn, commanderSettingsFor } from '../../control/heading-commander';
 import { Episode } from '../../sim/episode';
 import { createSpider, type SpiderPhysics } from '../../sim/physics/spider';
 import type { Vec3Out } from '../../sim/spider-api';
@@ -169,9 +169,12 @@ export class DriveSession extends EpisodeSession implements SimSession {
     if (slot === this.active) this.takeover();
   }
 
-  /** A new controller drives: it re-references its heading, so the command starts again from 0. */
+  /**
+   * A new controller drives: it re-references its heading, so the command starts again from 0,
+   * moving as that controller was trained to follow it.
+   */
   private takeover(): void {
-    this.commander.reset();
+    this.commander.reset(commanderSettingsFor(this.fills[this.active]));
     this.episode.headingCommand = 0;
   }
 
@@ -190,7 +193,7 @@ export class DriveSession extends EpisodeSession implements SimSession {
     // The episode is built with IDLE; the switcher over the slots replaces it before any step.
     this.switcher = attachSwitcher(this.episode, this.fills, this.active, { incoming: this.incomingState });
     spider.sternumPosition(this.start);
-    this.commander = new HeadingCommander();
+    this.commander = new HeadingCommander(commanderSettingsFor(this.fills[this.active]));
     this.failure = null;
     this.marks.length = 0;
     this.revision++;

@@ -21,11 +21,11 @@ function print(r: WalkingTurnResult, wall: number): void {
     `walking turn: ${Object.entries(r.controllers)
       .map(([role, label]) => `${role} ${label}`)
       .join(', ')}`,
-    `${'seed'.padStart(5)} ${'side'.padStart(5)} ${'to 90°'.padStart(7)} ${'straight'.padStart(8)} ${'turning'.padStart(8)} ${'kept'.padStart(5)} ${'falls'.padStart(5)} ${'interlocks'.padStart(10)}`,
+    `${'seed'.padStart(5)} ${'side'.padStart(5)} ${'to 90°'.padStart(7)} ${'turned'.padStart(7)} ${'straight'.padStart(8)} ${'turning'.padStart(8)} ${'kept'.padStart(5)} ${'falls'.padStart(5)} ${'interlocks'.padStart(10)}`,
   ];
   for (const s of r.runs)
     out.push(
-      `${String(s.seed).padStart(5)} ${s.side.padStart(5)} ${f(s.turn90Seconds).padStart(7)} ${f(s.straightSpeed).padStart(8)} ${f(s.turnSpeed).padStart(8)} ${f(s.relativeSpeed).padStart(5)} ${String(s.falls).padStart(5)} ${String(s.interlocks).padStart(10)}`,
+      `${String(s.seed).padStart(5)} ${s.side.padStart(5)} ${f(s.turn90Seconds).padStart(7)} ${`${s.turnedDegrees.toFixed(0)}°`.padStart(7)} ${f(s.straightSpeed).padStart(8)} ${f(s.turnSpeed).padStart(8)} ${f(s.relativeSpeed).padStart(5)} ${String(s.falls).padStart(5)} ${String(s.interlocks).padStart(10)}`,
     );
   const t = r.totals;
   out.push(
