@@ -59,12 +59,12 @@ describe('train --method es-hyperneat --search novelty --supg', () => {
   it('refuses what cannot work before any work, naming the field', () => {
     writeFileSync(join(dir, 'leo.json'), JSON.stringify({ esHyperneat: { Leo: true } }));
     const leo = cli('train', '--task', 'walk', ...SWITCHES, '--settings', 'leo.json', '--out', 'x.json');
-    expect(leo.status).toBe(1);
-    expect(leo.stderr).toMatch(/esHyperneat\.Leo: not with supg/);
+    expect(leo.status).toBe(2); // settings it refuses are a usage error, naming the file
+    expect(leo.stderr).toMatch(/--settings leo\.json: [\s\S]*esHyperneat\.Leo: not with supg/);
     writeFileSync(join(dir, 'bad.json'), JSON.stringify({ supg: { trigger: 'heel' } }));
     const bad = cli('train', '--task', 'walk', '--settings', 'bad.json', '--out', 'x.json');
-    expect(bad.status).toBe(1);
-    expect(bad.stderr).toMatch(/supg\.trigger/);
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toMatch(/--settings bad\.json: [\s\S]*supg\.trigger/);
     const resumed = cli('train', '--resume', 'w1.checkpoint.json', '--supg', '--generations', '3', '--out', 'x.json');
     expect(resumed.status).toBe(2);
     expect(resumed.stderr).toMatch(/--supg cannot change a resumed run/);
