@@ -12,7 +12,7 @@ import type { Turn } from './heading-commander';
 import { summarizeRun, type RunSummary } from './run-summary';
 import { robustnessSettings, type RobustnessSettings, type RobustnessSettingsInput } from './settings';
 import { meanWalkingSpeed, progressSpeed } from './speed';
-import type { ControllerPair, ControllerSet, Role, TurnRole } from './drivers';
+import { type ControllerPair, type ControllerSet, type Role, type TurnRole, driverLabels } from './drivers';
 import { SwitchingRun, type SchedulePhase, type SwitchingRunOptions } from './switching-run';
 
 /** Seeds of the schedules are mixed with this, so they differ from other uses of the same seed. */
@@ -265,14 +265,12 @@ export function runRobustness(
     perSeed.push(result);
     progress.onSeed?.(result, k, s.seeds);
   }
+  const { stand, walk, ...turning } = driverLabels(pair);
   return {
     experiment: 'robustness',
-    stand: pair.stand.label,
-    walk: pair.walk.label,
-    turning: {
-      ...(pair['turn-left'] && { 'turn-left': pair['turn-left'].label }),
-      ...(pair['turn-right'] && { 'turn-right': pair['turn-right'].label }),
-    },
+    stand: stand!,
+    walk: walk!,
+    turning,
     settings: s,
     dt,
     totals: totalsOf(perSeed),
