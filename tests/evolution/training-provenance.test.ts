@@ -11,6 +11,7 @@ import { parseGenomeFile } from '../../src/core/genome-io/genome-file';
 import { EvolutionRun, type StageOverrides } from '../../src/evolution/evolution-run';
 import { defaultRunSettings, parseRunSettings, type RunSettingsOverrides } from '../../src/evolution/run-settings';
 import type { TaskName } from '../../src/sim/tasks/registry';
+import { parseStagePlan } from '../../src/evolution/stages';
 
 const ROOT = new URL('../../', import.meta.url);
 const read = (path: string): string => readFileSync(new URL(path, ROOT), 'utf8');
@@ -63,9 +64,11 @@ describe('training provenance', () => {
     const files = readdirSync(new URL('training/', ROOT)).filter((f) => f.endsWith('.settings.json'));
     expect(files.length).toBeGreaterThan(0);
     for (const f of files) {
-      const o = settingsFile(`training/${f}`);
+      // A settings file's stages are the trainer's to run (as `train` reads them); the rest are overrides.
+      const { stages, ...o } = settingsFile(`training/${f}`) as RunSettingsOverrides & { stages?: unknown };
       const task: TaskName = f.startsWith('stand') ? 'stand' : 'walk';
       expect(() => defaultRunSettings(task, o), f).not.toThrow();
+      if (stages !== undefined) expect(() => parseStagePlan(stages), f).not.toThrow();
     }
   });
 });
