@@ -20,7 +20,7 @@ export interface EpisodeSettings {
   task: TaskSettings;
   sensors: RunSettings['sensors'];
   spider: RunSettings['spider'];
-  evaluation: Pick<RunSettings['evaluation'], 'perturbation' | 'leadIn'>;
+  evaluation: Pick<RunSettings['evaluation'], 'perturbation' | 'leadIn' | 'trialsWithoutLeadIn'>;
 }
 
 /** Episode settings with the lead-in made once (a genome file's network decoded), for many episodes. */
@@ -55,7 +55,8 @@ export function episodeSetup(prep: PreparedEpisodes, at: EpisodeAt): EpisodeSetu
       spider: s.spider,
       sensors: s.sensors,
       perturbation: s.evaluation.perturbation,
-      leadIn: prep.leadIn,
+      // A run's first trialsWithoutLeadIn trials start as a replay of the genome's file does.
+      leadIn: 'trial' in at && at.trial < (s.evaluation.trialsWithoutLeadIn ?? 0) ? null : prep.leadIn,
     },
   };
 }

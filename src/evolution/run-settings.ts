@@ -88,22 +88,41 @@ const leadInSchema = z.unknown().transform((v, ctx): LeadInSettings => {
   return z.NEVER;
 });
 
-const evaluationSchema = z.strictObject({
-  /** Episodes per genome, each with its own seed; their fitness is aggregated. */
-  trials: z.number().int().min(1).max(64).default(1),
-  /** 'mean' rewards the typical episode, 'min' the worst one (robustness). */
-  aggregate: z.enum(['mean', 'min']).default('mean'),
-  /** Varied start poses (after the preparation): each joint offset by up to ±jointAngle rad. */
-  perturbation: z
-    .strictObject({ jointAngle: z.number().min(0).max(3), seconds: z.number().min(0).max(10) })
-    .nullable()
-    .default(null),
-  /**
-   * Switch robustness: before each trial's scored phase other controllers drive the spider
-   * (after the perturbation, if any), and the candidate is scored from the state they leave.
-   */
-  leadIn: leadInSchema.nullable().default(null),
-});
+const evaluationSchema = z
+  .strictObject({
+    /** Episodes per genome, each with its own seed; their fitness is aggregated. */
+    trials: z.number().int().min(1).max(64).default(1),
+    /** 'mean' rewards the typical episode, 'min' the worst one (robustness). */
+    aggregate: z.enum(['mean', 'min']).default('mean'),
+    /** Varied start poses (after the preparation): each joint offset by up to ±jointAngle rad. */
+    perturbation: z
+      .strictObject({ jointAngle: z.number().min(0).max(3), seconds: z.number().min(0).max(10) })
+      .nullable()
+      .default(null),
+    /**
+     * Switch robustness: before each trial's scored phase other controllers drive the spider
+     * (after the perturbation, if any), and the candidate is scored from the state they leave.
+     */
+    leadIn: leadInSchema.nullable().default(null),
+    /**
+     * The first this many trials of each genome start without the lead-in, as a replay of its file
+     * does (the walk bar's start), so that a genome is judged from both starts. Absent: 0 (files
+     * without it keep their bytes).
+     */
+    trialsWithoutLeadIn: z.number().int().min(1).max(64).optional(),
+  })
+  .superRefine(
+    (v, ctx) => {
+      const { trials, trialsWithoutLeadIn: bare } = v as { trials: unknown; trialsWithoutLeadIn: unknown };
+      if (typeof bare === 'number' && typeof trials === 'number' && bare > trials)
+        ctx.addIssue({
+          code: 'custom',
+          message: `must be ≤ trials (${trials}), got ${bare}`,
+          path: ['trialsWithoutLeadIn'],
+        });
+    },
+    { when: () => true },
+  );
 export type EvaluationSettings = z.output<typeof evaluationSchema>;
 
 /** `search` and `novelty` (search-settings.ts) are present only in a run that does not search on the objective. */

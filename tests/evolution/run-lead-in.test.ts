@@ -1,5 +1,6 @@
 // Lead-in evaluation (switch robustness): settings validated by field, the lead-in's length drawn
-// per trial from the evaluation seed, and the same results serially and in worker threads.
+// per trial from the evaluation seed, the same results serially and in worker threads, and the
+// first trials started as a replay does when asked.
 import { afterAll, describe, expect, it } from 'vitest';
 import { Activation } from '../../src/core/cppn/activation';
 import { makeGenomeFile, type GenomeFile } from '../../src/core/genome-io/genome-file';
@@ -14,6 +15,10 @@ import {
   type GenomeEvaluation,
   type GenomeJob,
 } from '../../src/evolution/evaluate-genome';
+import { championFileText } from '../../src/evolution/champion-file';
+import { parseGenomeFile } from '../../src/evolution/genome-files';
+import { replayGenome } from '../../src/evolution/replay';
+import { replayInputOf } from '../../src/evolution/walker-bar';
 import { createNodeWorkerPool } from '../../src/evolution/node-worker-endpoint';
 import { defaultRunSettings, parseRunSettings, type RunSettings } from '../../src/evolution/run-settings';
 import { SerialEvaluator } from '../../src/evolution/serial-evaluator';
@@ -190,5 +195,43 @@ describe('evaluate-genome with a lead-in', () => {
     const pooled = await pool.evaluate(jobs);
     expect(pooled).toEqual(serial);
     expect([...serial.values()].every((o) => o.ok && o.result.trials.every((t) => t.leadInSeconds > 0))).toBe(true);
+  });
+});
+
+describe('evaluation.trialsWithoutLeadIn', () => {
+  const walkWith = (bare: number | undefined, trials = 3) =>
+    defaultRunSettings('walk', {
+      seed: 5,
+      task: TINY,
+      evaluation: {
+        trials,
+        aggregate: 'min',
+        leadIn: { controller: 'sine-gait', ...LEAD },
+        ...(bare !== undefined ? { trialsWithoutLeadIn: bare } : {}),
+      },
+    });
+
+  it('starts the first trials as a replay of the genome file does, the rest after the lead-in', () => {
+    const settings = walkWith(1);
+    const r = evaluateGenomeWith(prepareEvaluation(settings), jobs[0]!);
+    expect(r.trials.map((t) => t.leadInSeconds > 0)).toEqual([false, true, true]);
+    // The trials after it are the ones a run without the setting scores.
+    const led = evaluateGenomeWith(prepareEvaluation(walkWith(undefined)), jobs[0]!);
+    expect(r.trials.slice(1)).toEqual(led.trials.slice(1));
+    expect(r.trials[0]!.summary).not.toEqual(led.trials[0]!.summary);
+    // The first is the walk bar's start: the champion file's own replay.
+    const file = parseGenomeFile(
+      championFileText({ genome: jobs[0]!.genome, fitness: 0, generation: 2 }, settings, { source: 'test' }),
+      'test',
+    );
+    expect(replayGenome(replayInputOf(file), TINY.seconds).summary).toEqual(r.trials[0]!.summary);
+  });
+
+  it('is checked against trials and left out of settings that do not set it', () => {
+    expect(() => walkWith(4)).toThrow(/evaluation\.trialsWithoutLeadIn: must be ≤ trials \(3\), got 4/);
+    expect(() => walkWith(0)).toThrow(/evaluation\.trialsWithoutLeadIn/);
+    expect(JSON.stringify(walkWith(undefined))).not.toContain('trialsWithoutLeadIn');
+    const s = walkWith(2);
+    expect(parseRunSettings(JSON.parse(JSON.stringify(s)))).toEqual(s);
   });
 });
