@@ -5,7 +5,8 @@
  * and what it took: wall minutes (workers started, bar replays and all), generations, genome
  * evaluations, the walker's 15-s and 60-s distances (of the last champion judged, when none passed).
  *
- *   npm run --silent bench:walker -- --seeds N [--first-seed S] [--workers W] [--max-generations G] [--resume] --json
+ *   npm run --silent bench:walker -- --seeds N [--first-seed S] [--workers W] [--max-generations G] [--resume]
+ *     [--settings FILE] --json
  *
  * Prints one JSON line: {runs: [{seed, passed, minutes, generations, evaluations, distance_15s,
  * distance_60s}], passed, median_minutes}; without --json, a line per seed. `passed` counts the
@@ -13,6 +14,9 @@
  * not pass counted as longer than any (null when the median falls on one). Each seed's walker,
  * checkpoint and log are kept in --out-dir (default runs/bench-walker/seed-S.*).
  * Defaults: --seeds 5, --first-seed 1, --workers 2, --max-generations 300.
+ *
+ * --settings FILE times another recipe (a settings file as `cli train --settings` reads it, e.g. a
+ * lever under docs/data/levers/) instead of the default one, so that a lever is measured the same way.
  *
  * --resume goes on from what --out-dir holds, so that a bench longer than a sitting can be
  * stopped (at any time; what a generation had done is redone) and run again: a seed whose log
@@ -40,6 +44,7 @@ const { values } = parseArgs({
     'out-dir': { type: 'string', default: 'runs/bench-walker' },
     json: { type: 'boolean', default: false },
     resume: { type: 'boolean', default: false },
+    settings: { type: 'string' },
     'test-only-population': { type: 'string' },
   },
   strict: true,
@@ -116,11 +121,13 @@ function trainSeed(
   outDir: string,
   population: number | undefined,
   earlier: SeedLog | null,
+  settings: string | undefined,
 ): Promise<WalkerRun> {
   const out = join(outDir, `seed-${seed}.json`);
+  const recipe = settings === undefined ? ['--recipe', 'ours'] : ['--settings', settings];
   const from = earlier
     ? ['--resume', join(outDir, `seed-${seed}.checkpoint.json`)]
-    : ['--task', 'walk', '--recipe', 'ours', '--seed', String(seed)];
+    : ['--task', 'walk', ...recipe, '--seed', String(seed)];
   const args = [
     join(ROOT, 'node_modules/tsx/dist/cli.mjs'),
     join(ROOT, 'src/cli/main.ts'),
@@ -177,6 +184,8 @@ async function main(): Promise<void> {
       ? undefined
       : intFlag('test-only-population', values['test-only-population'], 2);
   const outDir = resolve(ROOT, values['out-dir']);
+  const settings = values.settings === undefined ? undefined : resolve(ROOT, values.settings);
+  if (settings !== undefined && !existsSync(settings)) throw new Error(`--settings: no file '${values.settings}'`);
   mkdirSync(outDir, { recursive: true });
   const runs: WalkerRun[] = [];
   for (let seed = first; seed < first + seeds; seed++) {
@@ -186,7 +195,7 @@ async function main(): Promise<void> {
     if (earlier) process.stderr.write(`seed ${seed}: resuming after generation ${earlier.generations - 1}\n`);
     const r =
       (earlier && finishedSeed(seed, earlier, cap)) ??
-      (await trainSeed(seed, workers, cap, outDir, population, earlier));
+      (await trainSeed(seed, workers, cap, outDir, population, earlier, settings));
     runs.push(r);
     if (!values.json)
       process.stdout.write(
