@@ -13,16 +13,14 @@
  * asked, when it asked for less. The pilot stands for a moment drawn from the seed before its first
  * ↑ (src/control/standing-start.ts), so that seeds differ.
  */
-import { LEG_COUNT } from '../core/layout/body-grid';
 import { sortedMedian } from '../core/math/median';
 import { Episode } from '../sim/episode';
-import { InterlockDetector } from '../sim/interlock';
 import type { Vec3Out } from '../sim/spider-api';
 import type { ControllerSpec } from '../controllers/controller-spec';
 import { type ControllerSet, type Driver, driverFor, driverLabels, driverSpecs } from './drivers';
 import { type Course, coursePolyline, distanceToPolyline } from './course';
-import { findFalls } from './falls';
 import { attachSwitcher } from '../controllers/episode-switcher';
+import { ScoredStepRecord } from './step-record';
 import { wrapAngle } from '../core/math/angles';
 import { HeadingCommander, type Turn, commanderSettingsFor } from './heading-commander';
 import { IDLE } from '../controllers/scripted-controllers';
@@ -82,9 +80,7 @@ export class CourseRun {
   readonly standSeconds: number;
   private readonly dt: number;
   private readonly commander = new HeadingCommander();
-  private readonly interlocks: InterlockDetector;
-  private readonly legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
-  private readonly vital: Uint8Array;
+  private readonly record: ScoredStepRecord;
   private readonly p: Vec3Out = { x: 0, y: 0, z: 0 };
   private maxPathError = 0;
   private path = 0;
@@ -112,8 +108,10 @@ export class CourseRun {
     });
     this.dt = this.episode.dt;
     this.switcher = attachSwitcher(this.episode, driverSpecs(specs) as Record<Driver, ControllerSpec>, 'stand');
-    this.interlocks = new InterlockDetector(Math.round((options.interlockSeconds ?? 0.5) / this.dt));
-    this.vital = new Uint8Array(Math.round(course.timeLimitSeconds / this.dt) + 1);
+    this.record = new ScoredStepRecord(
+      Math.round(course.timeLimitSeconds / this.dt) + 1,
+      Math.round((options.interlockSeconds ?? 0.5) / this.dt),
+    );
     this.line = coursePolyline(course);
   }
 
@@ -128,7 +126,10 @@ export class CourseRun {
   step(): boolean {
     const episode = this.episode;
     if (this.ended || episode.done) return this.end();
-    if (episode.phase === 'scored') this.pilot();
+    if (episode.phase === 'scored') {
+      if (episode.scoredStepCount === 0) this.record.start(episode.spider);
+      this.pilot();
+    }
     if (!episode.step()) return this.end();
     if (episode.phase !== 'scored') return true;
     const spider = episode.spider;
@@ -137,9 +138,7 @@ export class CourseRun {
     this.path += Math.hypot(p.x - this.lastX, p.z - this.lastZ);
     this.lastX = p.x;
     this.lastZ = p.z;
-    this.vital[episode.scoredStepCount - 1] = spider.vitalContact() ? 1 : 0;
-    spider.readLegLegContacts(this.legLeg);
-    this.interlocks.step(this.legLeg);
+    this.record.record(spider, episode.scoredStepCount - 1);
     if (this.finishedAt < 0) this.followCourse();
     return episode.done ? this.end() : true;
   }
@@ -154,7 +153,7 @@ export class CourseRun {
   result(): CourseSeedResult {
     const episode = this.episode;
     const merge = Math.round((this.options.fallMergeSeconds ?? 0.5) / this.dt);
-    const falls = findFalls(this.vital, 0, episode.scoredStepCount, merge).length;
+    const falls = this.record.fallCount(0, episode.scoredStepCount, merge);
     const seconds = this.finishedAt >= 0 ? this.finishedAt : episode.scoredTime;
     return {
       seed: this.seed,
@@ -162,7 +161,7 @@ export class CourseRun {
       waypointsReached: this.next,
       seconds,
       falls,
-      interlocks: this.interlocks.events.length,
+      interlocks: this.record.interlockCount,
       maxPathError: this.maxPathError,
       turnSeconds: [...this.turnSeconds],
       // A turn still open when the run is over never got there.

@@ -3,16 +3,16 @@
  * are: src/control/drivers.ts) behind a ControllerSwitcher, and a schedule of phases (who drives,
  * for how many control steps, and whether a turn is held: the drive keys' ← / →, turning the
  * episode's heading command). Stepped like an Episode (the app can
- * run one live); records every scored step's sternum velocity, position and vital contact, and
- * feeds the leg-leg contacts to an interlock detector. A pure function of (controllers, schedule,
+ * run one live); records every scored step's sternum velocity, and its position, vital contact
+ * and interlocks as every control experiment does (ScoredStepRecord). A pure function of (controllers, schedule,
  * options): no clock, no Math.random.
  */
-import { LEG_COUNT } from '../core/layout/body-grid';
 import { Episode, type EpisodeEnd, type EpisodeOptions } from '../sim/episode';
 import { resolveSpiderOptions } from '../sim/physics/options';
 import type { Vec3Out } from '../sim/spider-api';
 import { HeadingCommander, type Turn, commanderSettingsFor } from './heading-commander';
-import { InterlockDetector } from '../sim/interlock';
+import type { InterlockDetector } from '../sim/interlock';
+import { ScoredStepRecord } from './step-record';
 import type { ControllerSpec } from '../controllers/controller-spec';
 import { attachSwitcher } from '../controllers/episode-switcher';
 import { type ControllerSet, type Driver, driverFor, driverSpecs, type Role } from './drivers';
@@ -61,10 +61,10 @@ export class SwitchingRun {
   /** Per scored step: 1 when a vital part touched the ground. */
   readonly vital: Uint8Array;
   readonly interlocks: InterlockDetector;
+  private readonly record: ScoredStepRecord;
   private readonly boundaries: Int32Array;
   private phaseIdx = 0;
   private steps = 0;
-  private readonly legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
   private readonly v: Vec3Out = { x: 0, y: 0, z: 0 };
   private readonly commander = new HeadingCommander();
   /** Whether any phase holds a turn (without one the heading command stays 0 and is not computed). */
@@ -98,9 +98,10 @@ export class SwitchingRun {
       options.switcher,
     );
     this.velocity = new Float64Array(3 * this.totalSteps);
-    this.position = new Float64Array(3 * (this.totalSteps + 1));
-    this.vital = new Uint8Array(this.totalSteps);
-    this.interlocks = new InterlockDetector(options.interlockSteps ?? Math.round(0.5 / this.dt));
+    this.record = new ScoredStepRecord(this.totalSteps, options.interlockSteps ?? Math.round(0.5 / this.dt));
+    this.position = this.record.position;
+    this.vital = this.record.vital;
+    this.interlocks = this.record.interlocks;
   }
 
   /** Scored steps recorded so far. */
@@ -124,7 +125,7 @@ export class SwitchingRun {
     if (ep.done) return false;
     if (ep.phase !== 'scored') {
       ep.step();
-      if ((ep.phase as string) === 'scored') this.recordPosition(0);
+      if ((ep.phase as string) === 'scored') this.record.start(ep.spider);
       return !ep.done;
     }
     const k = this.steps;
@@ -143,11 +144,8 @@ export class SwitchingRun {
     this.velocity[3 * k] = this.v.x;
     this.velocity[3 * k + 1] = this.v.y;
     this.velocity[3 * k + 2] = this.v.z;
-    this.vital[k] = s.vitalContact() ? 1 : 0;
-    s.readLegLegContacts(this.legLeg);
-    this.interlocks.step(this.legLeg);
+    this.record.record(s, k);
     this.steps = k + 1;
-    this.recordPosition(k + 1);
     return !ep.done;
   }
 
@@ -169,13 +167,6 @@ export class SwitchingRun {
       out.push({ role: p.role, turn, driver, start, end: Math.min(this.boundaries[i + 1]!, this.steps) });
     }
     return out;
-  }
-
-  private recordPosition(sample: number): void {
-    this.episode.spider.sternumPosition(this.v);
-    this.position[3 * sample] = this.v.x;
-    this.position[3 * sample + 1] = this.v.y;
-    this.position[3 * sample + 2] = this.v.z;
   }
 }
 

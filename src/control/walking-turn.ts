@@ -11,19 +11,17 @@
  * vital contact (falls) and leg interlocks until then. Each seed is a pure function of
  * (controllers, side, seed, options).
  */
-import { LEG_COUNT } from '../core/layout/body-grid';
 import { wrapAngle } from '../core/math/angles';
 import { median } from '../core/math/median';
 import type { ControllerSpec } from '../controllers/controller-spec';
 import { attachSwitcher } from '../controllers/episode-switcher';
 import { IDLE } from '../controllers/scripted-controllers';
 import { Episode } from '../sim/episode';
-import { InterlockDetector } from '../sim/interlock';
 import { type ControllerSet, type Driver, driverFor, driverLabels, driverSpecs } from './drivers';
-import { findFalls } from './falls';
 import { HeadingCommander, type HeadingCommanderSettings, type Turn, commanderSettingsFor } from './heading-commander';
 import { meanWalkingSpeed } from './speed';
 import { standingStartSeconds } from './standing-start';
+import { ScoredStepRecord } from './step-record';
 
 export type TurnSide = 'left' | 'right';
 
@@ -76,15 +74,11 @@ export function runWalkingTurn(
   const dt = episode.dt;
   const switcher = attachSwitcher(episode, driverSpecs(controllers) as Record<Driver, ControllerSpec>, 'stand');
   const commander = new HeadingCommander(options.commander);
-  const interlocks = new InterlockDetector(Math.round(0.5 / dt));
-  const legLeg = new Uint8Array(LEG_COUNT * LEG_COUNT);
   const steps = Math.round((stand + straight + limit) / dt);
-  const position = new Float64Array(3 * (steps + 1));
-  const vital = new Uint8Array(steps + 1);
+  const record = new ScoredStepRecord(steps + 1, Math.round(0.5 / dt));
   const walkStep = Math.round(stand / dt);
   const keyStep = walkStep + Math.round(straight / dt);
   const turn: Turn = side === 'left' ? 1 : -1;
-  const p = { x: 0, y: 0, z: 0 };
   let n = 0; // scored steps done; position sample k is after k steps
   let reached = -1;
   let turnedSoFar = 0;
@@ -95,21 +89,12 @@ export function runWalkingTurn(
       const driver = n >= walkStep ? driverFor(controllers, 'walk', n >= keyStep ? turn : 0) : 'stand';
       if (switcher.switchTo(driver)) commander.reset(options.commander ?? commanderSettingsFor(controllers[driver]));
       episode.headingCommand = commander.update(n >= keyStep ? turn : 0, heading, dt);
-      if (n === 0) {
-        episode.spider.sternumPosition(p);
-        position.set([p.x, p.y, p.z], 0);
-      }
+      if (n === 0) record.start(episode.spider);
     }
     if (!episode.step()) break;
     if (episode.phase !== 'scored') continue;
     n = episode.scoredStepCount;
-    episode.spider.sternumPosition(p);
-    position[3 * n] = p.x;
-    position[3 * n + 1] = p.y;
-    position[3 * n + 2] = p.z;
-    vital[n - 1] = episode.spider.vitalContact() ? 1 : 0;
-    episode.spider.readLegLegContacts(legLeg);
-    interlocks.step(legLeg);
+    record.record(episode.spider, n - 1);
     const heading = episode.heading();
     if (n > keyStep) turnedSoFar += turn * wrapAngle(heading - lastHeading);
     lastHeading = heading;
@@ -119,9 +104,9 @@ export function runWalkingTurn(
     }
   }
   const window = Math.max(1, Math.round((options.speedWindowSeconds ?? 0.5) / dt));
-  const straightSpeed = meanWalkingSpeed(position, keyStep - Math.round(2 / dt), keyStep, window, dt);
+  const straightSpeed = meanWalkingSpeed(record.position, keyStep - Math.round(2 / dt), keyStep, window, dt);
   const turnEnd = reached >= 0 ? reached : n;
-  const turnSpeed = meanWalkingSpeed(position, keyStep, turnEnd, window, dt);
+  const turnSpeed = meanWalkingSpeed(record.position, keyStep, turnEnd, window, dt);
   return {
     seed,
     side,
@@ -130,8 +115,8 @@ export function runWalkingTurn(
     straightSpeed,
     turnSpeed,
     relativeSpeed: straightSpeed > 0 ? turnSpeed / straightSpeed : 0,
-    falls: findFalls(vital, 0, n, Math.round(0.5 / dt)).length,
-    interlocks: interlocks.events.length,
+    falls: record.fallCount(0, n, Math.round(0.5 / dt)),
+    interlocks: record.interlockCount,
   };
 }
 
