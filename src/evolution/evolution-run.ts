@@ -115,14 +115,15 @@ export class EvolutionRun {
   }
 
   /**
-   * A new training stage: the same population goes on under changed task or evaluation settings
-   * or controller settings (a curriculum: e.g. longer episodes once it walks; the yaw measured
+   * A new training stage: the same population goes on under changed task, evaluation, controller
+   * or NEAT breeding settings (a curriculum: e.g. longer episodes once it walks; the yaw measured
    * from the takeover heading). The champion so far is forgotten, because
    * the new fitness does not compare with the old; everything else (NEAT state, generator, log)
    * carries on, so the stage is as reproducible as the run.
    */
   nextStage(overrides: StageOverrides): EvolutionRun {
     const settings = applyStageOverrides(this.settings, overrides);
+    if (overrides.neat) this.population.changeSettings(settings.neat);
     this.population.forgetBestEver();
     this.novelty?.forgetChampion();
     return new EvolutionRun(settings, this.population, this.records, this.novelty);

@@ -2,7 +2,7 @@
  * Staged runs: a recipe may list training stages (a curriculum) and, for each but the last, the
  * rule that ends it. The run starts in the first stage on the recipe's own settings; when a
  * stage's rule holds after a generation, the run moves on by itself: the next stage's task,
- * evaluation and controller overrides apply (as `cli train --next-stage` applies a file's) and
+ * evaluation, controller and NEAT overrides apply (as `cli train --next-stage` applies a file's) and
  * the champion so far is forgotten. Rules read only the run's own log lines, so moving on is as
  * reproducible as the run, and a resumed run decides exactly as the uninterrupted one.
  */
@@ -41,6 +41,8 @@ const stageSchema = z.strictObject({
   task: overridesSchema.optional(),
   evaluation: overridesSchema.optional(),
   controller: overridesSchema.optional(),
+  /** NEAT's breeding settings from the stage on (not populationSize), e.g. allowClones. */
+  neat: overridesSchema.optional(),
   /** When the stage ends; the last stage has none (it runs until the run stops). */
   until: ruleSchema.optional(),
 });
@@ -57,7 +59,7 @@ export const stagePlanSchema = z
       if (i === last && s.until)
         ctx.addIssue({ code: 'custom', message: 'the last stage has no until rule', path: [i, 'until'] });
       if (i === 0)
-        for (const key of ['task', 'evaluation', 'controller'] as const)
+        for (const key of ['task', 'evaluation', 'controller', 'neat'] as const)
           if (s[key])
             ctx.addIssue({
               code: 'custom',
@@ -141,14 +143,17 @@ export function stageOverrides(stage: Stage): StageOverrides {
     ...(stage.task ? { task: stage.task } : {}),
     ...(stage.evaluation ? { evaluation: stage.evaluation } : {}),
     ...(stage.controller ? { controller: stage.controller } : {}),
+    ...(stage.neat ? { neat: stage.neat } : {}),
   };
 }
 
-/** What a training stage may change: the task, the evaluation, the controller (not NEAT or the substrate). */
+/** What a training stage may change: the task, the evaluation, the controller, NEAT's breeding (not the substrate). */
 export interface StageOverrides {
   task?: Record<string, unknown>;
   evaluation?: Record<string, unknown>;
   controller?: Record<string, unknown>;
+  /** NEAT settings other than populationSize (the population goes on as it is). */
+  neat?: Record<string, unknown>;
 }
 
 /** Run settings under a stage's overrides (each part merged key by key), validated; the task must stay. */
@@ -156,9 +161,13 @@ export function applyStageOverrides(settings: RunSettings, overrides: StageOverr
   const task = { ...settings.task, ...overrides.task };
   if (task.task !== settings.task.task)
     throw new Error(`a stage cannot change the task ('${settings.task.task}' to '${String(task.task)}')`);
+  const neat = { ...settings.neat, ...overrides.neat };
+  if (neat.populationSize !== settings.neat.populationSize)
+    throw new Error(`a stage cannot change neat.populationSize (${settings.neat.populationSize})`);
   return parseRunSettings({
     ...settings,
     task,
+    neat,
     evaluation: { ...settings.evaluation, ...overrides.evaluation },
     controller: { ...settings.controller, ...overrides.controller },
   });

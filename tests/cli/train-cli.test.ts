@@ -454,22 +454,29 @@ describe('train and replay, end to end', () => {
     expect(champion.provenance.generation).toBe(1); // found under the new stage, not carried over from generation 0
     expect(champion.task).toMatchObject({ seconds: 0.3, sidewaysWeight: 2 });
     expect(champion.controller.heading).toBe('takeover');
-    writeFileSync(join(dir, 'stage-bad.json'), JSON.stringify({ task: { seconds: 1 }, neat: { populationSize: 9 } }));
-    const bad = cli(
-      'train',
-      '--resume',
-      'n.checkpoint.json',
-      '--next-stage',
-      'stage-bad.json',
-      '--generations',
-      '2',
-      '--workers',
-      '0',
-      '--out',
-      'n3.json',
-    );
-    expect(bad.status).toBe(2);
-    expect(bad.stderr).toMatch(/may change only 'task', 'evaluation' and 'controller' \(.*\), not 'neat'/);
+    // A stage cannot resize the population, change the task, nor change what is not a stage's.
+    for (const [bad, message] of [
+      [{ neat: { populationSize: 9 } }, /stage-bad\.json: a stage cannot change neat\.populationSize \(\d+\)/],
+      [{ substrate: {} }, /may change only 'task', 'evaluation', 'controller' and 'neat' \(.*\), not 'substrate'/],
+      [{ task: { task: 'stand' } }, /cannot change the task/],
+    ] as const) {
+      writeFileSync(join(dir, 'stage-bad.json'), JSON.stringify({ task: { seconds: 1 }, ...bad }));
+      const refused = cli(
+        'train',
+        '--resume',
+        'n.checkpoint.json',
+        '--next-stage',
+        'stage-bad.json',
+        '--generations',
+        '2',
+        '--workers',
+        '0',
+        '--out',
+        'n3.json',
+      );
+      expect(refused.status).toBe(2);
+      expect(refused.stderr).toMatch(message);
+    }
     // With stages: a curriculum from the checkpoint on, moving on by its rules.
     writeFileSync(
       join(dir, 'stage-plan.json'),
@@ -504,22 +511,6 @@ describe('train and replay, end to end', () => {
       'first',
       'second',
     ]);
-    writeFileSync(join(dir, 'stage-task.json'), JSON.stringify({ task: { task: 'stand' } }));
-    expect(
-      cli(
-        'train',
-        '--resume',
-        'n.checkpoint.json',
-        '--next-stage',
-        'stage-task.json',
-        '--generations',
-        '2',
-        '--workers',
-        '0',
-        '--out',
-        'n3.json',
-      ).stderr,
-    ).toMatch(/cannot change the task/);
     expect(cli('train', '--task', 'walk', '--next-stage', 'stage2.json', '--out', 'n3.json').stderr).toMatch(
       /--next-stage goes with --resume/,
     );

@@ -24,7 +24,7 @@ const SETTINGS = defaultRunSettings('walk', {
 const PLAN = parseStagePlan([
   { name: 'a', until: { maxGenerations: 2 } },
   { name: 'b', task: { seconds: 0.5 }, until: { championDistance: -1000, holdFor: 2 } },
-  { name: 'c', evaluation: { trials: 2, aggregate: 'min' } },
+  { name: 'c', evaluation: { trials: 2, aggregate: 'min' }, neat: { allowClones: false } },
 ]);
 const GENERATIONS = 5;
 // Generous: worker threads start slowly on a loaded machine (a limit, not a timed assertion).
@@ -52,11 +52,12 @@ function evaluatorFor(run: EvolutionRun, workers: number): GenomeEvaluator {
   return e;
 }
 
+/** The champion file, and the population bred after the last generation (under stage c's NEAT settings). */
 async function championAfter(run: EvolutionRun, workers: number): Promise<string> {
   await evolve(run, evaluatorFor(run, workers), { untilGeneration: GENERATIONS });
   const c = run.champion();
   if (!c) throw new Error('no champion');
-  return championFileText(c, run.settings, { source: 'test' });
+  return `${championFileText(c, run.settings, { source: 'test' })}\n${JSON.stringify(run.populationState)}`;
 }
 
 afterAll(async () => {
@@ -98,6 +99,11 @@ describe('a staged run', () => {
     ]);
     expect(run.settings.task.seconds).toBe(0.5);
     expect(run.settings.evaluation.trials).toBe(2);
+    // Stage c breeds without clones: the run's settings and its population's say so, and a checkpoint keeps it.
+    expect(run.settings.neat.allowClones).toBe(false);
+    expect(run.populationState.settings.allowClones).toBe(false);
+    expect(SETTINGS.neat.allowClones).toBe(true);
+    expect(restoreCheckpoint(JSON.stringify(makeCheckpoint(run))).settings.neat.allowClones).toBe(false);
     expect(run.history[4]!.episodes).toBe(12);
     // Stage c's evaluator was made for its settings (the serial one once per stage from gen 3 on: b, c).
     expect(made.map((s) => [s.task.seconds, s.evaluation.trials])).toEqual([
@@ -149,6 +155,16 @@ describe('a staged run', () => {
     ]);
     expect(() => EvolutionRun.create(SETTINGS).staged({ plan, index: 0, enteredAt: 0 })).toThrow(
       /stage 1 'b': invalid run settings:\n.*task\.seconds/,
+    );
+    const resized = parseStagePlan([
+      { name: 'a', until: { maxGenerations: 1 } },
+      { name: 'b', neat: { populationSize: 9 } },
+    ]);
+    expect(() => EvolutionRun.create(SETTINGS).staged({ plan: resized, index: 0, enteredAt: 0 })).toThrow(
+      /stage 1 'b': a stage cannot change neat\.populationSize \(6\)/,
+    );
+    expect(() => parseStagePlan([{ name: 'a', neat: { allowClones: false } }])).toThrow(
+      /stages\[0\]\.neat: the first stage/,
     );
   });
 });

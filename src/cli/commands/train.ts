@@ -55,7 +55,7 @@ const USAGE = `usage: npm run cli -- train --task stand|walk --out FILE [--popul
   --recipe R       named overrides instead of --settings: ours (src/evolution/recipes/walk-curriculum.settings.json,
                    stand-rest-switch.settings.json) or thesis (none; also the default)
   --resume FILE    go on from a checkpoint (its settings are used; --task, if given, must match)
-  --next-stage FILE  with --resume: go on under new { task, evaluation, controller } overrides (a
+  --next-stage FILE  with --resume: go on under new { task, evaluation, controller, neat } overrides (a
                    curriculum stage, e.g. longer episodes); the champion so far is forgotten, the rest carries on;
                    with "stages", the run moves through them from here by their rules
 ${METHOD_SEARCH_USAGE}
@@ -140,7 +140,7 @@ function readOverrides(path: string, flag: string): RunSettingsOverrides {
   return json as RunSettingsOverrides;
 }
 
-/** --next-stage FILE: a resumed run under new task/evaluation/controller overrides, all checked here. */
+/** --next-stage FILE: a resumed run under new task/evaluation/controller/neat overrides, all checked here. */
 function nextStage(run: EvolutionRun, path: string): EvolutionRun {
   // A staged run moves on by its own rules; once in its last stage it may go on by hand (leaving its plan).
   if (run.stage && run.stage.index < run.stage.plan.length - 1)
@@ -148,10 +148,10 @@ function nextStage(run: EvolutionRun, path: string): EvolutionRun {
       `--next-stage: this run moves through its recipe's ${run.stage.plan.length} stages by itself (it is in '${run.stage.plan[run.stage.index]!.name}'; --next-stage can follow the last)`,
     );
   const { stages, ...o } = readOverrides(path, '--next-stage') as Record<string, unknown>;
-  const extra = Object.keys(o).filter((k) => k !== 'task' && k !== 'evaluation' && k !== 'controller');
+  const extra = Object.keys(o).filter((k) => !['task', 'evaluation', 'controller', 'neat'].includes(k));
   if (extra.length > 0)
     throw new UsageError(
-      `--next-stage ${path}: a stage may change only 'task', 'evaluation' and 'controller' (and list 'stages' to move through from there), not ${extra.map((k) => `'${k}'`).join(', ')}`,
+      `--next-stage ${path}: a stage may change only 'task', 'evaluation', 'controller' and 'neat' (and list 'stages' to move through from there), not ${extra.map((k) => `'${k}'`).join(', ')}`,
     );
   try {
     const next = run.nextStage(o as StageOverrides);

@@ -47,7 +47,7 @@ export interface BestGenome {
 
 export class Population {
   private constructor(
-    readonly settings: NeatSettings,
+    private _settings: NeatSettings,
     readonly init: GenomeInit,
     private readonly rng: Rng,
     private readonly db: InnovationDb,
@@ -238,6 +238,21 @@ export class Population {
       st.fitness ? new Map(st.fitness) : null,
       st.bestEver,
     );
+  }
+
+  get settings(): NeatSettings {
+    return this._settings;
+  }
+
+  /**
+   * Other breeding settings from the next reproduction on (a training stage's): the genomes,
+   * species and generator stay as they are. The population size cannot change.
+   */
+  changeSettings(next: NeatSettings): void {
+    const s = makeNeatSettings(next);
+    if (s.populationSize !== this._settings.populationSize)
+      throw new Error(`the population size cannot change (${this._settings.populationSize} to ${s.populationSize})`);
+    this._settings = s;
   }
 
   private mutationContext(): MutationContext {
