@@ -126,10 +126,7 @@ export class CourseRun {
   step(): boolean {
     const episode = this.episode;
     if (this.ended || episode.done) return this.end();
-    if (episode.phase === 'scored') {
-      if (episode.scoredStepCount === 0) this.record.start(episode.spider);
-      this.pilot();
-    }
+    if (episode.phase === 'scored') this.pilot();
     if (!episode.step()) return this.end();
     if (episode.phase !== 'scored') return true;
     const spider = episode.spider;

@@ -34,6 +34,9 @@ export type StageRule = z.output<typeof ruleSchema>;
 
 const overridesSchema = z.record(z.string(), z.unknown());
 
+/** The parts of the run settings a stage (or a `--next-stage` file) may change. */
+export const STAGE_OVERRIDE_KEYS = ['task', 'evaluation', 'controller', 'neat'] as const;
+
 const stageSchema = z.strictObject({
   /** Shown in logs and in the page ("walk-30", "robust"). */
   name: z.string().min(1).max(40),
@@ -59,7 +62,7 @@ export const stagePlanSchema = z
       if (i === last && s.until)
         ctx.addIssue({ code: 'custom', message: 'the last stage has no until rule', path: [i, 'until'] });
       if (i === 0)
-        for (const key of ['task', 'evaluation', 'controller', 'neat'] as const)
+        for (const key of STAGE_OVERRIDE_KEYS)
           if (s[key])
             ctx.addIssue({
               code: 'custom',

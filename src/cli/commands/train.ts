@@ -18,7 +18,7 @@ import { inlineLeadInFiles } from '../../evolution/lead-in-files';
 import { RECIPES, isRecipe, recipeOverrides, recipeStages } from '../../evolution/recipes';
 import { defaultRunSettings, type RunSettings, type RunSettingsOverrides } from '../../evolution/run-settings';
 import { StageEvaluator } from '../../evolution/stage-evaluator';
-import { parseStagePlan, type StagePlan } from '../../evolution/stages';
+import { STAGE_OVERRIDE_KEYS, parseStagePlan, type StagePlan } from '../../evolution/stages';
 import type { WalkerBar } from '../../evolution/walker-bar';
 import { TASK_NAMES, type TaskName } from '../../sim/tasks/registry';
 import { intArg, numberArg, parseCommandArgs, runCommand, UsageError } from '../args';
@@ -148,11 +148,14 @@ function nextStage(run: EvolutionRun, path: string): EvolutionRun {
       `--next-stage: this run moves through its recipe's ${run.stage.plan.length} stages by itself (it is in '${run.stage.plan[run.stage.index]!.name}'; --next-stage can follow the last)`,
     );
   const { stages, ...o } = readOverrides(path, '--next-stage') as Record<string, unknown>;
-  const extra = Object.keys(o).filter((k) => !['task', 'evaluation', 'controller', 'neat'].includes(k));
-  if (extra.length > 0)
+  const allowed: readonly string[] = STAGE_OVERRIDE_KEYS;
+  const extra = Object.keys(o).filter((k) => !allowed.includes(k));
+  if (extra.length > 0) {
+    const quoted = allowed.map((k) => `'${k}'`);
     throw new UsageError(
-      `--next-stage ${path}: a stage may change only 'task', 'evaluation', 'controller' and 'neat' (and list 'stages' to move through from there), not ${extra.map((k) => `'${k}'`).join(', ')}`,
+      `--next-stage ${path}: a stage may change only ${quoted.slice(0, -1).join(', ')} and ${quoted.at(-1)} (and list 'stages' to move through from there), not ${extra.map((k) => `'${k}'`).join(', ')}`,
     );
+  }
   try {
     const next = run.nextStage(o as StageOverrides);
     // A curriculum from here: its first stage is these settings, its later ones move on by their rules.
