@@ -17,7 +17,9 @@
  * way it faces at a takeover as forward, as it did in training, however far earlier switches
  * turned the body. It assumes the normalised attitude (yaw/π in (−1, 1]). This is the one place
  * the yaw input is re-referenced; an episode's heading command (src/sim/sensors.ts) is already
- * subtracted from the yaw it gives.
+ * subtracted from the yaw it gives. yawGain then scales it (clamped to [−1, 1]): with the
+ * normalised attitude a 36° heading error is an input of 0.2, which a painted weight pattern
+ * hardly tells from the pitch and roll beside it.
  *
  * An optional SUPG layer (docs/supg.md) writes its painted patterns over (or onto) the network's
  * outputs before the rest-pose origin is added, so under 'rest-pose' SUPGs paint departures from
@@ -42,8 +44,9 @@ export class NetworkController implements Controller {
   readonly settings: Readonly<NetworkControllerSettings>;
   /** Added to every output when outputOrigin is 'rest-pose', else null. */
   private readonly origin: Float64Array | null;
-  /** The inputs with the yaw re-referenced (heading 'takeover'), else null. */
+  /** The inputs with the yaw re-referenced (heading 'takeover') or scaled (yawGain), else null. */
   private readonly relative: Float64Array | null;
+  private readonly yawGain: number;
   /** The yaw input at the last takeover; NaN until the first act after a reset. */
   private yawAtTakeover = Number.NaN;
 
@@ -69,7 +72,8 @@ export class NetworkController implements Controller {
     } else {
       this.origin = null;
     }
-    this.relative = this.settings.heading === 'takeover' ? new Float64Array(SLOT_COUNT) : null;
+    this.yawGain = this.settings.yawGain ?? 1;
+    this.relative = this.settings.heading === 'takeover' || this.yawGain !== 1 ? new Float64Array(SLOT_COUNT) : null;
     const { inputCount, outputCount } = this.network;
     if (inputCount !== SLOT_COUNT || outputCount !== SLOT_COUNT) {
       throw new Error(
@@ -95,13 +99,17 @@ export class NetworkController implements Controller {
     if (origin) for (let i = 0; i < SLOT_COUNT; i++) outputs[i] = outputs[i]! + origin[i]!;
   }
 
-  /** The inputs with the yaw measured from the takeover heading, wrapped to (−1, 1]. */
+  /** The inputs with the yaw measured from the takeover heading (wrapped to (−1, 1]) and scaled by yawGain. */
   private relativeInputs(inputs: Float64Array): Float64Array {
-    const yaw = inputs[MISC_SLOTS.yaw]!;
-    if (Number.isNaN(this.yawAtTakeover)) this.yawAtTakeover = yaw;
-    let d = yaw - this.yawAtTakeover;
-    if (d > 1) d -= 2;
-    else if (d <= -1) d += 2;
+    let d = inputs[MISC_SLOTS.yaw]!;
+    if (this.settings.heading === 'takeover') {
+      if (Number.isNaN(this.yawAtTakeover)) this.yawAtTakeover = d;
+      d -= this.yawAtTakeover;
+      if (d > 1) d -= 2;
+      else if (d <= -1) d += 2;
+    }
+    const g = this.yawGain;
+    if (g !== 1) d = d * g > 1 ? 1 : d * g < -1 ? -1 : d * g;
     const out = this.relative!;
     out.set(inputs);
     out[MISC_SLOTS.yaw] = d;

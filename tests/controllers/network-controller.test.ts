@@ -130,4 +130,15 @@ describe('NetworkController heading', () => {
     expect(run(plain, [0.3])).not.toEqual(run(plain, [0]));
     expect(() => parseNetworkControllerSettings({ heading: 'north' })).toThrow(/heading/);
   });
+
+  it('yawGain scales the yaw input after the heading reference, clamped to [−1, 1]', () => {
+    const world = new NetworkController(data, { activationsPerStep: 8 });
+    const gained = new NetworkController(data, { activationsPerStep: 8, yawGain: 3 });
+    expect(run(gained, [0.1, -0.2, 0.5, -0.9])).toEqual(run(world, [0.1 * 3, -0.2 * 3, 1, -1]));
+    // with 'takeover': measured from the takeover heading first, then scaled
+    const both = new NetworkController(data, { activationsPerStep: 8, heading: 'takeover', yawGain: 2 });
+    expect(run(both, [0.3, 0.4, 0.9])).toEqual(run(world, [0, (0.4 - 0.3) * 2, 1]));
+    expect(() => parseNetworkControllerSettings({ yawGain: 0 })).toThrow(/yawGain/);
+    expect(() => parseNetworkControllerSettings({ yawGain: -1 })).toThrow(/yawGain/);
+  });
 });

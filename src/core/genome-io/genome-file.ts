@@ -114,6 +114,7 @@ function canonical(f: GenomeFile): Record<string, unknown> {
       ...(f.controller.heading !== undefined && f.controller.heading !== 'world'
         ? { heading: f.controller.heading }
         : {}),
+      ...(f.controller.yawGain !== undefined && f.controller.yawGain !== 1 ? { yawGain: f.controller.yawGain } : {}),
     },
   };
   if (f.sensors !== undefined) {

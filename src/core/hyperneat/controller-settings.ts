@@ -5,7 +5,8 @@
  * outputOrigin says what a zero output means: 'mid-range' (the thesis), the middle of each joint's
  * range; 'rest-pose' (ours), the rest pose. heading says what the yaw input is measured from:
  * 'world' (the thesis), the spawn heading; 'takeover' (ours), the heading when the controller was
- * last reset. The controller's file says why.
+ * last reset. The controller's file says why. yawGain (ours) scales the yaw input, clamped to
+ * [−1, 1], so that a small heading error is not a small input among 55 others.
  */
 import { z } from 'zod';
 import { formatIssues } from '../validation/issues';
@@ -22,6 +23,8 @@ export interface NetworkControllerSettings {
   outputOrigin?: OutputOrigin;
   /** What the yaw input is measured from (see the file comment); 'world' when absent. */
   heading?: HeadingReference;
+  /** The yaw input × this, clamped to [−1, 1], after the heading reference; 1 when absent. */
+  yawGain?: number;
 }
 
 export const DEFAULT_NETWORK_CONTROLLER_SETTINGS: Readonly<NetworkControllerSettings> = Object.freeze({
@@ -41,6 +44,7 @@ export const networkControllerSettingsSchema = z
     recurrentState: z.enum(['flush', 'keep']),
     outputOrigin: z.enum(['mid-range', 'rest-pose']).optional(),
     heading: z.enum(['world', 'takeover']).optional(),
+    yawGain: z.number().positive().max(100).optional(),
   })
   .strict();
 

@@ -90,6 +90,18 @@ describe('genome file', () => {
     expect(problemsOf(text.replace('"takeover"', '"north"')).join('\n')).toMatch(/controller\.heading/);
   });
 
+  it("stores the controller's yawGain only when it is not 1, and round-trips it", () => {
+    const text = formatGenomeFile(
+      walkerFile({ controller: { activationsPerStep: 8, recurrentState: 'flush', yawGain: 2 } }),
+    );
+    expect(parseGenomeFile(text).controller.yawGain).toBe(2);
+    expect(formatGenomeFile(parseGenomeFile(text))).toBe(text);
+    expect(
+      formatGenomeFile(walkerFile({ controller: { activationsPerStep: 8, recurrentState: 'flush', yawGain: 1 } })),
+    ).toBe(formatGenomeFile(walkerFile()));
+    expect(problemsOf(text.replace('"yawGain": 2', '"yawGain": 0')).join('\n')).toMatch(/controller\.yawGain/);
+  });
+
   it('rejects bad sensor settings by path', () => {
     const json = JSON.parse(formatGenomeFile(walkerFile({ sensors: { clockRate: 6 } })));
     json.sensors.clockRate = -1;
