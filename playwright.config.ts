@@ -19,6 +19,11 @@ export default defineConfig({
         '--no-sandbox',
         '--use-angle=swiftshader',
         '--enable-unsafe-swiftshader',
+        // 2D canvases (the substrate and CPPN views, plots, HUD trail, image strip) drawn by Skia on
+        // the CPU, as on a machine without a GPU, instead of through SwiftShader's emulated GPU: the
+        // same pictures, 5-15x faster here (tests/e2e/views.spec.ts 207 -> ~40 s; docs/testing.md).
+        // WebGL (the 3D view) still goes through SwiftShader.
+        '--disable-accelerated-2d-canvas',
         '--disable-background-networking',
         '--disable-component-update',
         '--disable-sync',
