@@ -33,11 +33,19 @@ function pool(size: number): GenomeEvaluator {
   return p;
 }
 
-async function championAfter(run: EvolutionRun, evaluator: GenomeEvaluator): Promise<string> {
-  await evolve(run, evaluator, { untilGeneration: GENERATIONS });
+function championText(run: EvolutionRun): string {
   const champion = run.champion();
   if (!champion) throw new Error('no champion');
   return championFileText(champion, run.settings, { source: 'test' });
+}
+
+async function championAfter(
+  run: EvolutionRun,
+  evaluator: GenomeEvaluator,
+  generations = GENERATIONS,
+): Promise<string> {
+  await evolve(run, evaluator, { untilGeneration: generations });
+  return championText(run);
 }
 
 afterAll(async () => {
@@ -46,6 +54,7 @@ afterAll(async () => {
 
 describe('evolution run determinism', () => {
   let reference = '';
+  let referenceAt1 = '';
   let checkpointAt2 = '';
 
   it('serial run: evolves, scores every genome and records each generation', async () => {
@@ -58,6 +67,7 @@ describe('evolution run determinism', () => {
             expect(record.failures).toEqual([]);
             expect(record.episodes).toBe(24);
             expect(record.species.reduce((a, [, n]) => a + n, 0)).toBe(24);
+            if (r.generation === 1) referenceAt1 = championText(r);
             if (r.generation === 2) checkpointAt2 = JSON.stringify(makeCheckpoint(r));
           },
         },
@@ -79,8 +89,10 @@ describe('evolution run determinism', () => {
     expect(await championAfter(resumed, serial())).toBe(reference);
   });
 
+  // One generation shows it (a whole population drawn from another stream); the three above add nothing.
   it('a different seed gives a different run', async () => {
+    expect(referenceAt1).toContain('"format": "spider-evolution/genome"');
     const other = EvolutionRun.create({ ...SETTINGS, seed: SETTINGS.seed + 1 });
-    expect(await championAfter(other, serial())).not.toBe(reference);
+    expect(await championAfter(other, serial(), 1)).not.toBe(referenceAt1);
   });
 });

@@ -60,16 +60,8 @@ describe('judgeWalker', () => {
 });
 
 describe('checkWalkerBar', () => {
-  it("the bundled walker, replayed 60 s, passes with cli replay's figures", () => {
-    const r = checkWalkerBar(parseGenomeFile(read('public/genomes/walk.json')));
-    const recorded = JSON.parse(read('training/runs/walk-r9.replay60.json'));
-    expect(r.passed).toBe(true);
-    expect(r.replayed_s).toBeCloseTo(60, 9);
-    expect(r.distance_15s).toBe(recorded.distance_z_at_15s);
-    expect(r.distance_60s).toBe(recorded.distance_z);
-    expect(r.sideways).toBe(recorded.max_abs_x);
-  }, 300_000);
-
+  // The bundled walker, replayed 60 s, passes with cli replay's figures: that replay is
+  // tests/evolution/bundled-champions.test.ts's (the walk figures and this verdict from one replay).
   it('the bundled stander stops at 15 s, short of the bar, with the figures of a full replay so far', () => {
     const r = checkWalkerBar(parseGenomeFile(read('public/genomes/stand.json')));
     const recorded = JSON.parse(read('training/runs/stand-r1.replay60.json'));
