@@ -17,7 +17,7 @@ import { join } from 'node:path';
 import { promisify } from 'node:util';
 import { expect, test, type Download, type Page } from '@playwright/test';
 import type { EvolutionRequest } from '../../src/app/test-hook';
-import { expectNoErrors, openApp, state, watchErrors } from './helpers';
+import { expectNoErrors, openApp, state, storedRecord, watchErrors } from './helpers';
 
 const run = promisify(execFile);
 
@@ -118,6 +118,9 @@ test('a small run advances, plots its generations, replays its champion, and giv
   // The substrate view shows the champion with its connection count.
   await expect(page.locator('#substrate-view canvas')).toHaveAttribute('data-connections', /^\d+$/);
   await page.screenshot({ path: testInfo.outputPath('evolve.png') });
+  // Seen running: paused until the exports (the video plays it again, the strip steps it), so that
+  // the CPU goes to the run's worker and the cli run rather than to software WebGL.
+  await page.evaluate(() => window.__spider!.pause());
 
   await page.waitForFunction(() => window.__spider!.state().evolution!.status === 'done', undefined, {
     timeout: 150_000,
@@ -185,11 +188,19 @@ test('a reload during a run offers to resume, and resumes at the saved generatio
   const errors = watchErrors(page);
   await openApp(page, '/?quality=low');
   await page.evaluate((r) => window.__spider!.startEvolution(r), { ...RUN, generations: 6, seed: 11 });
+  await page.evaluate(() => window.__spider!.pause()); // the 3D view is not looked at here: the CPU goes to the run
   await untilGeneration(page, 1);
-  // Autosave happens right after each generation; give the write a moment to commit.
-  await page.waitForTimeout(500);
   const before = await state(page);
   const savedAt = before.generation!;
+  // Autosave happens right after each generation: wait until that write has committed.
+  await expect
+    .poll(
+      async () => ((await storedRecord(page, 'run', 'current')) as { generation?: number } | undefined)?.generation,
+      {
+        timeout: 60_000,
+      },
+    )
+    .toBeGreaterThanOrEqual(savedAt);
 
   await page.reload();
   await page.waitForFunction(() => window.__spider?.state().evolution?.resumeOffer != null, undefined, {
@@ -204,6 +215,7 @@ test('a reload during a run offers to resume, and resumes at the saved generatio
   await expect(page.locator('#resume-offer')).toBeVisible();
   await expect(page.locator('#resume-offer')).toContainText(`generation ${at}`);
 
+  await page.evaluate(() => window.__spider!.pause());
   await page.click('#resume-saved');
   await page.waitForFunction(() => window.__spider!.state().evolution!.status === 'running', undefined, {
     timeout: 30_000,

@@ -5,7 +5,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
-import { expectNoErrors, openApp, state, watchErrors } from './helpers';
+import { expectNoErrors, openApp, state, storedRecord, watchErrors } from './helpers';
 
 const fixture = (name: string): string => new URL(`../fixtures/thesis/${name}`, import.meta.url).pathname;
 const INPUT = 'input[data-role="genome-file-input"]';
@@ -16,6 +16,7 @@ test('a loaded genome shows its connection count; a corrupt file shows an error 
 }) => {
   const errors = watchErrors(page);
   await openApp(page, '/?quality=low');
+  await page.evaluate(() => window.__spider!.pause()); // the spider is not looked at here: no physics, no redraws
   await page.evaluate(() => window.__spider!.setMode('evolve'));
   await expect(page.locator('#genome-panel')).toBeVisible();
 
@@ -58,6 +59,7 @@ test('a loaded genome shows its connection count; a corrupt file shows an error 
 test('a share link opened in a new page yields the same genome', async ({ page, context }) => {
   const errors = watchErrors(page);
   await openApp(page, '/?quality=low');
+  await page.evaluate(() => window.__spider!.pause()); // the spider is not looked at here: no physics, no redraws
   const text = readFileSync(fixture('StandingChampion.genome'), 'utf8');
   await page.setInputFiles(INPUT, [fixture('StandingChampion.genome'), fixture('StandingChampion.substrate')]);
   await page.waitForFunction(() => window.__spider!.state().genome != null);
@@ -65,13 +67,14 @@ test('a share link opened in a new page yields the same genome', async ({ page, 
   const original = await page.evaluate(() => window.__spider!.genomeText());
   const link = await page.evaluate(() => window.__spider!.shareLink());
   expect(link).toMatch(/#g1=/);
+  const a = await state(page);
+  await page.close(); // one app page at a time on this shared machine
 
   const other = await context.newPage();
   const otherErrors = watchErrors(other);
   await other.goto(link!);
   await other.waitForFunction(() => window.__spider?.state().genome != null, undefined, { timeout: 60_000 });
   expect(await other.evaluate(() => window.__spider!.genomeText())).toBe(original);
-  const a = await state(page);
   const b = await other.evaluate(() => window.__spider!.state());
   expect(b.genome!.connections).toBe(a.genome!.connections);
   expect(b.genome!.source).toBe('share link');
@@ -84,6 +87,7 @@ test('a loaded genome can drive a slot, is kept for the next visit, and the bund
 }) => {
   const errors = watchErrors(page);
   await openApp(page, '/?quality=low');
+  await page.evaluate(() => window.__spider!.pause()); // the spider is not looked at here: no physics, no redraws
   const bundledLabel = (await state(page)).drive!.slots.stand!.label;
   await page.setInputFiles(INPUT, [fixture('StandingChampion.genome'), fixture('StandingChampion.substrate')]);
   await page.waitForFunction(() => window.__spider!.state().genome != null);
@@ -93,7 +97,12 @@ test('a loaded genome can drive a slot, is kept for the next visit, and the bund
   expect(s.drive!.slots.stand!.connections).toBe(s.genome!.connections);
   await expect(page.locator('#hud-flash')).toContainText('now drives the stand slot');
 
-  await page.waitForTimeout(500); // the IndexedDB write commits
+  // the slot is kept in IndexedDB: wait until that write has committed
+  await expect
+    .poll(async () => ((await storedRecord(page, 'genomes', 'stand')) as { name?: string } | undefined)?.name, {
+      timeout: 60_000,
+    })
+    .toBe('stand');
   await page.reload();
   await page.waitForFunction(() => window.__spider?.state().drive?.slots.stand?.origin === 'loaded', undefined, {
     timeout: 60_000,

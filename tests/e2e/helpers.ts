@@ -36,6 +36,39 @@ export function untilSimTime(page: Page, t: number, timeoutMs = 90_000): Promise
   );
 }
 
+/**
+ * A record of the app's IndexedDB database ('spider-evolution', src/app/storage/run-store.ts), or
+ * undefined while there is none; never creates the database (that would skip the app's upgrade).
+ */
+export function storedRecord(page: Page, store: 'run' | 'genomes', key: string): Promise<unknown> {
+  return page.evaluate(
+    ({ store, key }) =>
+      new Promise<unknown>((resolve, reject) => {
+        const open = indexedDB.open('spider-evolution');
+        open.onupgradeneeded = () => open.transaction!.abort(); // not made yet: leave it to the app
+        open.onerror = () => resolve(undefined);
+        open.onsuccess = () => {
+          const db = open.result;
+          if (!db.objectStoreNames.contains(store)) {
+            db.close();
+            resolve(undefined);
+            return;
+          }
+          const get = db.transaction(store, 'readonly').objectStore(store).get(key);
+          get.onsuccess = () => {
+            db.close();
+            resolve(get.result);
+          };
+          get.onerror = () => {
+            db.close();
+            reject(get.error);
+          };
+        };
+      }),
+    { store, key },
+  );
+}
+
 export function expectNoErrors(errors: string[]): void {
   expect(errors).toEqual([]);
 }

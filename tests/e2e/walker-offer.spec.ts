@@ -48,6 +48,8 @@ test('a resumed run whose champion passes the walk bar offers the walker to driv
   await page.waitForFunction(() => window.__spider?.state().evolution?.resumeOffer != null, undefined, {
     timeout: 60_000,
   });
+  // The 3D view is not looked at while the walker is judged: its CPU goes to the judging worker.
+  await page.evaluate(() => window.__spider!.pause());
   await page.click('#resume-saved');
   await page.waitForFunction(() => window.__spider!.state().evolution!.walker?.passed === true, undefined, {
     timeout: 540_000,
