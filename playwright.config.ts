@@ -21,7 +21,7 @@ export default defineConfig({
         '--enable-unsafe-swiftshader',
         // 2D canvases (the substrate and CPPN views, plots, HUD trail, image strip) drawn by Skia on
         // the CPU, as on a machine without a GPU, instead of through SwiftShader's emulated GPU: the
-        // same pictures, 5-15x faster here (tests/e2e/views.spec.ts 207 -> ~40 s; docs/testing.md).
+        // same pictures, faster here (tests/e2e/views.spec.ts 207 -> 48 s; docs/testing.md, Suite time).
         // WebGL (the 3D view) still goes through SwiftShader.
         '--disable-accelerated-2d-canvas',
         '--disable-background-networking',
