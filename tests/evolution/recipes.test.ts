@@ -19,7 +19,7 @@ describe('recipes', () => {
     lead.controller.genomeFile = STANDER;
     expect(recipeOverrides('walk', 'ours')).toEqual(walk);
     const plan = stages as { evaluation?: { leadIn?: { controller: { genomeFile: unknown } } } }[];
-    plan[2]!.evaluation!.leadIn!.controller.genomeFile = STANDER;
+    plan[1]!.evaluation!.leadIn!.controller.genomeFile = STANDER;
     expect(recipeStages('walk', 'ours')).toEqual(plan);
     expect(recipeOverrides('stand', 'ours')).toEqual(recipeFile('stand-rest-switch.settings.json'));
     expect(recipeStages('stand', 'ours')).toBeNull();
@@ -36,7 +36,7 @@ describe('recipes', () => {
     expect(recipeOverrides('stand', 'ours')).toEqual(recipeFile('stand-rest-switch.settings.json'));
     const s = recipeStages('walk', 'ours')!;
     s[1]!.name = 'changed';
-    expect(recipeStages('walk', 'ours')![1]!.name).toBe('walk-60');
+    expect(recipeStages('walk', 'ours')![1]!.name).toBe('robust-yaw2');
   });
 
   it('needs no file beside it (every lead-in genome inlined), so the app can bundle it', () => {
@@ -46,20 +46,30 @@ describe('recipes', () => {
     }
   });
 
-  it("walk 'ours': 3 stages, each applying to the one before (as the run checks before it starts)", () => {
+  it("walk 'ours': 2 stages, each applying to the one before (as the run checks before it starts)", () => {
     const plan = recipeStages('walk', 'ours')!;
-    expect(plan.map((s) => s.name)).toEqual(['walk-30', 'walk-60', 'robust']);
+    expect(plan.map((s) => s.name)).toEqual(['walk-30', 'robust-yaw2']);
     const settings = defaultRunSettings('walk', recipeOverrides('walk', 'ours'));
     expect(settings.neat.populationSize).toBe(60);
     expect(settings.evaluation.leadIn).not.toBeNull();
   });
 
-  it("walk 'ours' at the bundled walker's seed, moved through its stages, has walk-r8's settings exactly", () => {
-    // walk-r8 (stage 3 of the hand-chained curriculum) is the walker bundled before walk-r9; it passes the bar.
+  it("walk 'ours' at the bundled walker's seed, in its last stage, is walk-r8's settings and the three levers", () => {
+    // walk-r8 (stage 3 of the hand-chained curriculum) is the walker bundled before walk-r9; the
+    // recipe's last stage judges as it did, and also from the walk bar's own start (one trial
+    // without a lead-in), breeds without clones and doubles the yaw input (docs/benchmarks.md,
+    // "Levers, session 8").
     let s = defaultRunSettings('walk', { ...recipeOverrides('walk', 'ours'), seed: 2 });
     for (const stage of recipeStages('walk', 'ours')!.slice(1)) s = applyStageOverrides(s, stageOverrides(stage));
     const r8 = parseRunSettings(read('training/runs/walk-r8.run-settings.json'));
-    expect(JSON.parse(JSON.stringify(s))).toEqual(JSON.parse(JSON.stringify(r8)));
+    const levers = {
+      ...r8,
+      evaluation: { ...r8.evaluation, trialsWithoutLeadIn: 1 },
+      neat: { ...r8.neat, allowClones: false },
+      controller: { ...r8.controller, yawGain: 2 },
+    };
+    expect(JSON.parse(JSON.stringify(s))).toEqual(JSON.parse(JSON.stringify(levers)));
+    expect(r8.neat.allowClones).toBe(true);
   });
 
   it("gives the first stage's episode length: walk 30 s ('ours') or 15 s ('thesis'), stand 10 s", () => {
