@@ -108,8 +108,10 @@ export class NetworkController implements Controller {
       if (d > 1) d -= 2;
       else if (d <= -1) d += 2;
     }
-    const g = this.yawGain;
-    if (g !== 1) d = d * g > 1 ? 1 : d * g < -1 ? -1 : d * g;
+    if (this.yawGain !== 1) {
+      const v = d * this.yawGain;
+      d = v > 1 ? 1 : v < -1 ? -1 : v;
+    }
     const out = this.relative!;
     out.set(inputs);
     out[MISC_SLOTS.yaw] = d;
