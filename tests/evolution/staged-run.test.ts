@@ -24,7 +24,12 @@ const SETTINGS = defaultRunSettings('walk', {
 const PLAN = parseStagePlan([
   { name: 'a', until: { maxGenerations: 2 } },
   { name: 'b', task: { seconds: 0.5 }, until: { championDistance: -1000, holdFor: 2 } },
-  { name: 'c', evaluation: { trials: 2, aggregate: 'min' }, neat: { allowClones: false } },
+  {
+    name: 'c',
+    evaluation: { trials: 2, aggregate: 'min' },
+    neat: { allowClones: false },
+    controller: { yawGain: 2 },
+  },
 ]);
 const GENERATIONS = 5;
 // Generous: worker threads start slowly on a loaded machine (a limit, not a timed assertion).
@@ -105,6 +110,9 @@ describe('a staged run', () => {
     expect(SETTINGS.neat.allowClones).toBe(true);
     expect(restoreCheckpoint(JSON.stringify(makeCheckpoint(run))).settings.neat.allowClones).toBe(false);
     expect(run.history[4]!.episodes).toBe(12);
+    // ... and with its yaw gain, which its champion file carries (the walk bar replays that file).
+    expect(run.settings.controller.yawGain).toBe(2);
+    expect(JSON.parse(reference.slice(0, reference.indexOf('\n{"'))).controller.yawGain).toBe(2);
     // Stage c's evaluator was made for its settings (the serial one once per stage from gen 3 on: b, c).
     expect(made.map((s) => [s.task.seconds, s.evaluation.trials])).toEqual([
       [0.5, 1],
