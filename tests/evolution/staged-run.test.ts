@@ -112,7 +112,8 @@ describe('a staged run', () => {
     expect(run.history[4]!.episodes).toBe(12);
     // ... and with its yaw gain, which its champion file carries (the walk bar replays that file).
     expect(run.settings.controller.yawGain).toBe(2);
-    expect(JSON.parse(reference.slice(0, reference.indexOf('\n{"'))).controller.yawGain).toBe(2);
+    const championFile = JSON.parse(championFileText(run.champion()!, run.settings, { source: 'test' }));
+    expect(championFile.controller.yawGain).toBe(2);
     // Stage c's evaluator was made for its settings (the serial one once per stage from gen 3 on: b, c).
     expect(made.map((s) => [s.task.seconds, s.evaluation.trials])).toEqual([
       [0.5, 1],
