@@ -180,9 +180,9 @@ export class EsSubstrateDecoder {
       }
     }
     this.lastQueryCount = sampler.queries - queriesBefore;
-    const net = this.assemble(prune);
+    const net = this.assemble();
     for (let h = 0; h < this.hiddenCount; h++) this.hiddenOfKey[this.hiddenKey[h]!] = -1;
-    return net;
+    return prune ? keepInputOutputPaths(net) : net;
   }
 
   /** Builds and expresses the current node's outgoing tree; links `source` to each point. */
@@ -227,36 +227,21 @@ export class EsSubstrateDecoder {
     this.sampler.setNode(v, 0, 3, true);
   }
 
-  /** Keeps the links on input-to-output paths and the hidden neurons they touch (step 4), or all. */
-  private assemble(prune: boolean): EsNetworkData {
+  /** Every link and hidden neuron found (before step 4), hidden neurons in order of discovery. */
+  private assemble(): EsNetworkData {
     const { links, inputCount: ni, outputCount: no, dims } = this;
     const firstHidden = ni + no;
-    const total = firstHidden + this.hiddenCount;
+    const nodeCount = firstHidden + this.hiddenCount;
     const m = links.count;
-    const forward = prune ? reach(total, m, links.source, links.target, (v) => v < ni) : new Uint8Array(total).fill(1);
-    const backward = prune ? reach(total, m, links.target, links.source, (v) => v >= ni && v < firstHidden) : forward;
-    const index = new Int32Array(total).fill(-1);
-    let nodeCount = firstHidden;
-    for (let v = 0; v < total; v++) {
-      if (v < firstHidden) index[v] = v;
-      else if (forward[v] && backward[v]) index[v] = nodeCount++;
-    }
     const rowStart = new Int32Array(nodeCount + 1);
-    let kept = 0;
-    for (let e = 0; e < m; e++) {
-      if (forward[links.source[e]!] && backward[links.target[e]!]) {
-        rowStart[index[links.target[e]!]! + 1]!++;
-        kept++;
-      }
-    }
+    for (let e = 0; e < m; e++) rowStart[links.target[e]! + 1]!++;
     for (let t = 0; t < nodeCount; t++) rowStart[t + 1]! += rowStart[t]!;
     const fill = rowStart.slice(0, nodeCount);
-    const source = new Int32Array(kept);
-    const weight = new Float64Array(kept);
+    const source = new Int32Array(m);
+    const weight = new Float64Array(m);
     for (let e = 0; e < m; e++) {
-      if (!forward[links.source[e]!] || !backward[links.target[e]!]) continue;
-      const at = fill[index[links.target[e]!]!]!++;
-      source[at] = index[links.source[e]!]!;
+      const at = fill[links.target[e]!]!++;
+      source[at] = links.source[e]!;
       weight[at] = links.weight[e]!;
     }
     const points = new Float64Array(nodeCount * dims);
@@ -265,10 +250,8 @@ export class EsSubstrateDecoder {
       for (let k = 0; k < len; k++) points[v * dims + k] = this.nodeCoords[v * this.maxLength + k]!;
     }
     for (let h = 0; h < this.hiddenCount; h++) {
-      const v = index[firstHidden + h]!;
-      if (v < 0) continue;
-      points[v * dims] = this.hiddenXY[2 * h]!;
-      points[v * dims + 1] = this.hiddenXY[2 * h + 1]!;
+      points[(firstHidden + h) * dims] = this.hiddenXY[2 * h]!;
+      points[(firstHidden + h) * dims + 1] = this.hiddenXY[2 * h + 1]!;
     }
     const activation = new Uint8Array(nodeCount);
     for (let v = ni; v < nodeCount; v++)
@@ -289,6 +272,68 @@ export class EsSubstrateDecoder {
       points,
     };
   }
+}
+
+/**
+ * Step 4 on a decoded network: keeps the links on some input-to-output path (source reachable
+ * from an input, an output reachable from the target) and the hidden neurons they touch, in their
+ * order; each row keeps its links' order, so activations sum in the same order.
+ */
+export function keepInputOutputPaths(net: EsNetworkData): EsNetworkData {
+  const { inputCount: ni, outputCount: no, nodeCount: total, dims } = net;
+  const firstHidden = ni + no;
+  const m = net.rowStart[total]!;
+  const target = new Int32Array(m);
+  for (let t = 0; t < total; t++) target.fill(t, net.rowStart[t]!, net.rowStart[t + 1]!);
+  const forward = reach(total, m, net.source, target, (v) => v < ni);
+  const backward = reach(total, m, target, net.source, (v) => v >= ni && v < firstHidden);
+  const index = new Int32Array(total).fill(-1);
+  let nodeCount = firstHidden;
+  for (let v = 0; v < total; v++) {
+    if (v < firstHidden) index[v] = v;
+    else if (forward[v] && backward[v]) index[v] = nodeCount++;
+  }
+  const on = (e: number): boolean => forward[net.source[e]!] === 1 && backward[target[e]!] === 1;
+  const rowStart = new Int32Array(nodeCount + 1);
+  let kept = 0;
+  for (let e = 0; e < m; e++) {
+    if (!on(e)) continue;
+    rowStart[index[target[e]!]! + 1]!++;
+    kept++;
+  }
+  for (let t = 0; t < nodeCount; t++) rowStart[t + 1]! += rowStart[t]!;
+  const source = new Int32Array(kept);
+  const weight = new Float64Array(kept);
+  for (let e = 0, at = 0; e < m; e++) {
+    if (!on(e)) continue;
+    source[at] = index[net.source[e]!]!;
+    weight[at++] = net.weight[e]!;
+  }
+  const points = new Float64Array(nodeCount * dims);
+  const activation = new Uint8Array(nodeCount);
+  const slope = new Float64Array(nodeCount);
+  const shift = new Float64Array(nodeCount);
+  for (let v = 0; v < total; v++) {
+    const w = index[v]!;
+    if (w < 0) continue;
+    points.set(net.points.subarray(v * dims, (v + 1) * dims), w * dims);
+    activation[w] = net.activation[v]!;
+    slope[w] = net.slope[v]!;
+    shift[w] = net.shift[v]!;
+  }
+  return {
+    inputCount: ni,
+    outputCount: no,
+    nodeCount,
+    activation,
+    slope,
+    shift,
+    rowStart,
+    source,
+    weight,
+    dims,
+    points,
+  };
 }
 
 /** Nodes reachable from the `start` nodes along from[e] → to[e]. */

@@ -6,7 +6,8 @@
  * coordinates (MultiNEAT numbers its hidden neurons in hash-map order, ours in order of discovery;
  * the fixture holds the coordinates of each of its indices). Its links are de-duplicated first
  * (from IterationLevel 3 it explores every neuron again and adds each link twice).
- * With queryLayout 'multineat' and 8 CPPN activations per query, two comparisons per case:
+ * With queryLayout 'multineat' and 8 CPPN activations per query, two comparisons per case, both of
+ * one exploration (the decoder's prune is keepInputOutputPaths on what it found):
  * - everything we find (prune: false), cleaned as MultiNEAT's Clean_Net cleans, against its whole
  *   network: every hidden neuron it found (linked or not) and every link it kept;
  * - what the decoder returns (links on input-to-output paths) against MultiNEAT's links reduced to
@@ -20,6 +21,7 @@ import { describe, expect, it } from 'vitest';
 import {
   MULTINEAT_ES_ACTIVATIONS,
   EsSubstrateDecoder,
+  keepInputOutputPaths,
   type EsNetworkData,
 } from '../../../src/core/hyperneat/es-decode';
 import { parseEsSettings, type EsSettingsInput } from '../../../src/core/hyperneat/es-settings';
@@ -209,8 +211,8 @@ describe(`ES-HyperNEAT against MultiNEAT ${doc.multineat}`, () => {
       const all = emulated(c, false);
       expect(networkProblems(all), c.name).toEqual([]);
       expectSame(cleanNet(oursKeyed(all)), theirs, `${c.name} (unpruned, Clean_Net)`);
-      // what the decoder returns: input-to-output paths only
-      const net = emulated(c);
+      // what the decoder returns: input-to-output paths only (step 4 on the same exploration)
+      const net = keepInputOutputPaths(all);
       expect(networkProblems(net), c.name).toEqual([]);
       const paths = onPaths(theirs);
       expectSame(oursKeyed(net), paths, c.name);
