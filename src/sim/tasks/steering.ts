@@ -6,7 +6,7 @@
  *
  * The schedule alternates straight stretches and turns at a fixed rate (as a held arrow key
  * turns the command), each stretch's length, each turn's size and its side drawn from the
- * episode's seed on a stream of its own. The walk is measured in windows: each window's
+ * episode's seed on a stream of its own; optionally it starts with a step to one side. The walk is measured in windows: each window's
  * displacement counts along the commanded direction at the window's middle, and what went
  * sideways of it counts against (× lateralWeight), so a walker must turn to score, and a crab
  * that slides sideways does not.
@@ -27,6 +27,16 @@ export const steerSettingsSchema = z.strictObject({
   straightSeconds: range(1.5, 3),
   /** Size of each turn in degrees, drawn uniformly. */
   turnDegrees: range(60, 120),
+  /**
+   * A heading step at the start: the command begins this many degrees to one side (drawn
+   * uniformly, the side as for turns), so that a walker scores only by turning to it and holding
+   * it — a walk that ignores the yaw input goes off at that angle. Absent: 0 (and no draw, so
+   * schedules without it are as before).
+   */
+  offsetDegrees: z
+    .tuple([z.number().nonnegative(), z.number().nonnegative()])
+    .refine(([a, b]) => a <= b, 'the range must be [min, max] with min ≤ max')
+    .optional(),
   /** How fast the command turns, degrees per second (the drive keys' rate). */
   turnRateDegrees: z.number().positive().max(720).default(60),
   /** Which way the turns go. */
@@ -63,10 +73,16 @@ export class SteerSchedule {
   constructor(settings: SteerSettings, seed: number, seconds: number) {
     const rng = new Rng(mixSeed(seed, STEER_STREAM));
     const rate = settings.turnRateDegrees * DEG;
-    const times = [0];
-    const values = [0];
-    let t = 0;
+    const leftward = (): boolean =>
+      settings.directions === 'left' || (settings.directions === 'both' && rng.chance(0.5));
     let h = 0;
+    if (settings.offsetDegrees) {
+      const size = rng.uniform(settings.offsetDegrees[0], settings.offsetDegrees[1]) * DEG;
+      h = leftward() ? size : -size;
+    }
+    const times = [0];
+    const values = [h];
+    let t = 0;
     const [s0, s1] = settings.straightSeconds;
     const [d0, d1] = settings.turnDegrees;
     // Stretches and turns until the episode is over (a live session's Infinity stops at an hour).
@@ -76,8 +92,7 @@ export class SteerSchedule {
       times.push(t);
       values.push(h);
       const size = rng.uniform(d0, d1) * DEG;
-      const left = settings.directions === 'left' || (settings.directions === 'both' && rng.chance(0.5));
-      const turn = left ? size : -size;
+      const turn = leftward() ? size : -size;
       t += Math.abs(turn) / rate;
       h += turn;
       times.push(t);

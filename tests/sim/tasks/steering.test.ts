@@ -30,6 +30,29 @@ describe('SteerSchedule', () => {
     for (let t = 0; t < 20; t += 0.25) expect(right.at(t)).toBeLessThanOrEqual(0);
   });
 
+  it('offsetDegrees: starts with a step to the drawn side and holds it; without it the schedule is as before', () => {
+    const hold = { straightSeconds: [100, 100], turnDegrees: [0, 0] };
+    const left = new SteerSchedule(settings({ ...hold, offsetDegrees: [20, 20], directions: 'left' }), 5, 30);
+    expect(left.at(0)).toBeCloseTo(20 * DEG, 12);
+    expect(left.at(29)).toBeCloseTo(20 * DEG, 12);
+    const right = new SteerSchedule(settings({ ...hold, offsetDegrees: [20, 20], directions: 'right' }), 5, 30);
+    expect(right.at(10)).toBeCloseTo(-20 * DEG, 12);
+    const both = Array.from({ length: 40 }, (_, seed) =>
+      new SteerSchedule(settings({ ...hold, offsetDegrees: [5, 30] }), seed, 30).at(1),
+    );
+    expect(both.some((h) => h > 0) && both.some((h) => h < 0)).toBe(true);
+    for (const h of both) expect(Math.abs(h)).toBeGreaterThanOrEqual(5 * DEG - 1e-12);
+    for (const h of both) expect(Math.abs(h)).toBeLessThanOrEqual(30 * DEG + 1e-12);
+    // Turns after the step start from it; absent, the same seed gives the schedule it always did.
+    const turns = { straightSeconds: [2, 2], turnDegrees: [90, 90], turnRateDegrees: 45, directions: 'left' };
+    const stepped = new SteerSchedule(settings({ ...turns, offsetDegrees: [10, 10] }), 7, 20);
+    expect(stepped.at(4)).toBeCloseTo(100 * DEG, 12);
+    const plain = new SteerSchedule(settings(turns), 7, 20);
+    expect(plain.at(0)).toBe(0);
+    expect(plain.at(4)).toBeCloseTo(90 * DEG, 12);
+    expect(() => settings({ offsetDegrees: [30, 10] })).toThrow(/min ≤ max/);
+  });
+
   it('rejects a reversed range and unknown keys', () => {
     expect(() => settings({ turnDegrees: [90, 30] })).toThrow(/min ≤ max/);
     expect(() => settings({ turnRate: 3 })).toThrow();
@@ -82,8 +105,8 @@ describe('walk task with steer', () => {
   const steer = { straightSeconds: [1, 1], turnDegrees: [90, 90], turnRateDegrees: 90, directions: 'left' };
 
   /** Walks 1 unit/s along `dir(t)` and returns the fitness. */
-  function walk(dir: (t: number) => number): number {
-    const task = new WalkTask(walkSettingsSchema.parse({ task: 'walk', seconds: 4, steer }));
+  function walk(dir: (t: number) => number, steerSettings: Record<string, unknown> = steer): number {
+    const task = new WalkTask(walkSettingsSchema.parse({ task: 'walk', seconds: 4, steer: steerSettings }));
     const spider = new FakeSpider(dt);
     task.begin(spider, undefined, 5);
     let x = 0;
@@ -105,6 +128,16 @@ describe('walk task with steer', () => {
     const straightOn = walk(() => 0);
     expect(follow).toBeGreaterThan(3);
     expect(straightOn).toBeLessThan(follow - 1.5);
+  });
+
+  it('a heading step at the start: keeping straight on scores (cos − k·sin) of the step, turning to it scores it all', () => {
+    const step = { straightSeconds: [100, 100], turnDegrees: [0, 0], offsetDegrees: [30, 30], directions: 'left' };
+    const blind = walk(() => 0, step);
+    expect(blind).toBeCloseTo(4 * (Math.cos(30 * DEG) - Math.sin(30 * DEG)), 6);
+    // facing +z when the scored phase begins (the command's reference), then turned to the step
+    const turned = walk((t) => (t <= dt ? 0 : 30 * DEG), step);
+    expect(turned).toBeGreaterThan(3.9);
+    expect(walk(() => 0, { ...step, offsetDegrees: undefined })).toBeCloseTo(4, 6);
   });
 
   it('commands nothing without steer settings', () => {
