@@ -9,6 +9,7 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { compileCppn } from '../../core/cppn/cppn-network';
+import { MISC_SLOTS, SLOT_COUNT } from '../../core/layout/body-grid';
 import { assertDecodes } from '../../core/genome-io/decode-check';
 import { GenomeFileError } from '../../core/genome-io/errors';
 import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrate';
@@ -118,7 +119,8 @@ export async function run(argv: string[]): Promise<number> {
           Object.entries(c)
             .map(([k, v]) => `  ${k.padEnd(14)} ${v}`)
             .join('\n') +
-          '\n',
+          '\n' +
+          inputsLine(report.links_from_input),
       );
     }
     return 0;
@@ -126,4 +128,16 @@ export async function run(argv: string[]): Promise<number> {
     process.stderr.write(`inspect: ${(err as Error).message}\n`);
     return 1;
   }
+}
+
+/** Which inputs the network reads; on the body-grid layout (56 inputs), the body signals by name. */
+function inputsLine(fromInput: readonly number[]): string {
+  const read = fromInput.filter((n) => n > 0).length;
+  const named =
+    fromInput.length === SLOT_COUNT
+      ? `; links out of ${Object.entries(MISC_SLOTS)
+          .map(([name, slot]) => `${name} ${fromInput[slot]}`)
+          .join(', ')}`
+      : '';
+  return `inputs read: ${read} of ${fromInput.length}${named}\n`;
 }

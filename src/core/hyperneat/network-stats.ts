@@ -1,4 +1,4 @@
-/** Counts of a decoded substrate network: nodes per layer and links per class. */
+/** Counts of a decoded substrate network: nodes per layer, links per class, links out of each input. */
 import type { NetworkData } from '../network/network-data';
 import { linkClassOf, type Substrate } from './substrate';
 
@@ -19,12 +19,22 @@ export interface NetworkStats {
   neurons: { input: number; hidden: number; output: number };
   connections_total: number;
   connections_by_class: Record<LinkClassKey, number>;
+  /**
+   * Per input, in substrate order: the links that read it. An input without any is a signal the
+   * network ignores (a walker whose yaw input has none cannot correct its heading, whatever gain).
+   */
+  links_from_input: number[];
 }
 
 export function networkStats(net: NetworkData, substrate: Substrate): NetworkStats {
   const counts = new Array<number>(LINK_CLASS_KEYS.length).fill(0);
+  const fromInput = new Array<number>(substrate.inputs.length).fill(0);
   for (let t = 0; t < net.nodeCount; t++) {
-    for (let e = net.rowStart[t]!; e < net.rowStart[t + 1]!; e++) counts[linkClassOf(substrate, net.source[e]!, t)]!++;
+    for (let e = net.rowStart[t]!; e < net.rowStart[t + 1]!; e++) {
+      const source = net.source[e]!;
+      counts[linkClassOf(substrate, source, t)]!++;
+      if (source < fromInput.length) fromInput[source]!++;
+    }
   }
   return {
     // the network's own hidden count: ES-HyperNEAT's varies per genome (the fixed decoder's is the grid)
@@ -38,5 +48,6 @@ export function networkStats(net: NetworkData, substrate: Substrate): NetworkSta
       LinkClassKey,
       number
     >,
+    links_from_input: fromInput,
   };
 }

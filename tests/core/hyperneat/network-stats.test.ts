@@ -4,7 +4,7 @@ import { ALL_LINK_CLASSES, type Substrate } from '../../../src/core/hyperneat/su
 import { networkFromConnections } from '../../../src/core/network/network-data';
 
 describe('networkStats', () => {
-  it('counts nodes per layer and links per class, self-loops apart', () => {
+  it('counts nodes per layer, links per class (self-loops apart) and the links out of each input', () => {
     // nodes: inputs 0,1; outputs 2,3; hidden 4,5
     const s: Substrate = {
       inputs: [[0], [1]],
@@ -48,6 +48,7 @@ describe('networkStats', () => {
         looped_hidden: 2,
         looped_output: 1,
       },
+      links_from_input: [2, 2], // input 0: →4, →2; input 1: →4, →5
     });
   });
 });
