@@ -6,10 +6,10 @@
  *
  * The schedule alternates straight stretches and turns at a fixed rate (as a held arrow key
  * turns the command), each stretch's length, each turn's size and its side drawn from the
- * episode's seed on a stream of its own; optionally it starts with a step to one side. The walk is measured in windows: each window's
- * displacement counts along the commanded direction at the window's middle, and what went
- * sideways of it counts against (× lateralWeight), so a walker must turn to score, and a crab
- * that slides sideways does not.
+ * episode's seed on a stream of its own; optionally it starts with a step to one side. The walk
+ * is measured in windows: each window's displacement counts along the commanded direction at the
+ * window's middle, and what went sideways of it counts against (× lateralWeight), so a walker
+ * must turn to score, and a crab that slides sideways does not.
  */
 import { z } from 'zod';
 import { Rng, mixSeed } from '../../core/rng/rng';
