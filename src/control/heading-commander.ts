@@ -82,12 +82,15 @@ export class HeadingCommander {
     }
     this.turned += wrapAngle(heading - this.last);
     this.last = heading;
-    let c = this.command + turn * this.current.rate * dt;
+    const c = this.command + turn * this.current.rate * dt;
+    // A held key never pushes the command past the lead, but a body that turned away from it
+    // does not drag it back either; so a command left outside the band (the body turned the
+    // other way after the key was let go) stays there until a key moves it back towards the body.
     const lead = this.current.maxLead;
-    if (c > this.turned + lead) c = Math.max(this.command, this.turned + lead);
-    else if (c < this.turned - lead) c = Math.min(this.command, this.turned - lead);
-    this.command = c;
-    return c;
+    const upper = Math.max(this.command, this.turned + lead);
+    const lower = Math.min(this.command, this.turned - lead);
+    this.command = Math.min(upper, Math.max(lower, c));
+    return this.command;
   }
 }
 

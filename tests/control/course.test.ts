@@ -60,6 +60,28 @@ describe('HeadingCommander', () => {
     expect(wrapAngle(-170 * DEG - 170 * DEG)).toBeCloseTo(20 * DEG, 12);
   });
 
+  it('a command left beyond the lead moves back at once when the other key is held', () => {
+    // The drive test's case: ← held, let go, the body then turns right until the command is more
+    // than maxLead ahead of it; holding → must bring the command back from the first step.
+    const h = new HeadingCommander({ rate: 60 * DEG, maxLead: 60 * DEG });
+    let heading = 0;
+    for (let i = 0; i < 10; i++) h.update(1, heading, dt); // 60° asked, the body stands still
+    for (let i = 0; i < 10; i++) h.update(0, (heading -= 2 * DEG), dt); // the body turns 20° right
+    expect(h.command).toBeCloseTo(60 * DEG, 12); // not dragged down with it
+    expect(h.command).toBeGreaterThan(h.turnedSinceTakeover + 60 * DEG);
+    h.update(-1, heading, dt);
+    expect(h.command).toBeCloseTo(54 * DEG, 12);
+    for (let i = 0; i < 10; i++) h.update(-1, heading, dt);
+    expect(h.command).toBeCloseTo(-6 * DEG, 9);
+    // Symmetric on the right.
+    const r = new HeadingCommander({ rate: 60 * DEG, maxLead: 60 * DEG });
+    heading = 0;
+    for (let i = 0; i < 10; i++) r.update(-1, heading, dt);
+    for (let i = 0; i < 10; i++) r.update(0, (heading += 2 * DEG), dt);
+    r.update(1, heading, dt);
+    expect(r.command).toBeCloseTo(-54 * DEG, 12);
+  });
+
   it('commands a controller as it was trained: its steer rate and lead, else the keys', () => {
     expect(commanderSettingsFor(undefined)).toBe(DEFAULT_HEADING_COMMANDER);
     expect(commanderSettingsFor({})).toBe(DEFAULT_HEADING_COMMANDER);
