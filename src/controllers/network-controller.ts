@@ -21,6 +21,10 @@
  * normalised attitude a 36° heading error is an input of 0.2, which a painted weight pattern
  * hardly tells from the pitch and roll beside it.
  *
+ * inputLayout 'bilateral' rewrites the misc row into mirrored pairs (core/layout/bilateral-misc.ts)
+ * for a network decoded on a bilateral substrate: together they make the controller left-right
+ * symmetric (core/hyperneat/bilateral.ts).
+ *
  * An optional SUPG layer (docs/supg.md) writes its painted patterns over (or onto) the network's
  * outputs before the rest-pose origin is added, so under 'rest-pose' SUPGs paint departures from
  * the rest pose; its foot-contact triggers read the raw inputs. Without one nothing changes.
@@ -30,6 +34,7 @@ import { SubstrateDecoder } from '../core/hyperneat/decode';
 import type { NetworkDecoder } from '../core/hyperneat/network-decoder';
 import type { SupgLayer } from '../core/hyperneat/supg-layer';
 import type { Substrate } from '../core/hyperneat/substrate';
+import { toBilateralMisc } from '../core/layout/bilateral-misc';
 import { MISC_SLOTS, SLOT_COUNT } from '../core/layout/body-grid';
 import type { GenomeData } from '../core/neat/genome-types';
 import type { NetworkData } from '../core/network/network-data';
@@ -44,8 +49,9 @@ export class NetworkController implements Controller {
   readonly settings: Readonly<NetworkControllerSettings>;
   /** Added to every output when outputOrigin is 'rest-pose', else null. */
   private readonly origin: Float64Array | null;
-  /** The inputs with the yaw re-referenced (heading 'takeover') or scaled (yawGain), else null. */
+  /** The inputs with the yaw re-referenced (heading 'takeover') or scaled (yawGain), or laid out bilaterally; else null. */
   private readonly relative: Float64Array | null;
+  private readonly bilateral: boolean;
   private readonly yawGain: number;
   /** The yaw input at the last takeover; NaN until the first act after a reset. */
   private yawAtTakeover = Number.NaN;
@@ -73,7 +79,11 @@ export class NetworkController implements Controller {
       this.origin = null;
     }
     this.yawGain = this.settings.yawGain ?? 1;
-    this.relative = this.settings.heading === 'takeover' || this.yawGain !== 1 ? new Float64Array(SLOT_COUNT) : null;
+    this.bilateral = this.settings.inputLayout === 'bilateral';
+    this.relative =
+      this.settings.heading === 'takeover' || this.yawGain !== 1 || this.bilateral
+        ? new Float64Array(SLOT_COUNT)
+        : null;
     const { inputCount, outputCount } = this.network;
     if (inputCount !== SLOT_COUNT || outputCount !== SLOT_COUNT) {
       throw new Error(
@@ -99,7 +109,10 @@ export class NetworkController implements Controller {
     if (origin) for (let i = 0; i < SLOT_COUNT; i++) outputs[i] = outputs[i]! + origin[i]!;
   }
 
-  /** The inputs with the yaw measured from the takeover heading (wrapped to (−1, 1]) and scaled by yawGain. */
+  /**
+   * The inputs with the yaw measured from the takeover heading (wrapped to (−1, 1]) and scaled by
+   * yawGain, then with inputLayout 'bilateral' the misc row in mirrored pairs.
+   */
   private relativeInputs(inputs: Float64Array): Float64Array {
     let d = inputs[MISC_SLOTS.yaw]!;
     if (this.settings.heading === 'takeover') {
@@ -115,6 +128,7 @@ export class NetworkController implements Controller {
     const out = this.relative!;
     out.set(inputs);
     out[MISC_SLOTS.yaw] = d;
+    if (this.bilateral) toBilateralMisc(out);
     return out;
   }
 }

@@ -21,6 +21,7 @@ import { formatIssues } from '../core/validation/issues';
 import { parseSearchSettings, type SearchRunSettings } from './search-settings';
 import { parseMethodSettings, type MethodRunSettings } from './method-settings';
 import { parseSupgRunSettings, type SupgRunSettings } from './supg-run-settings';
+import { bilateralProblems } from '../core/hyperneat/bilateral';
 import { rebuildProblems } from '../core/hyperneat/genome-network';
 import { supgGenomeInit } from '../core/hyperneat/supg-cppn';
 import { SCRIPTED_NAMES, type ScriptedName } from '../controllers/scripted-controllers';
@@ -198,6 +199,16 @@ export function parseRunSettings(input: unknown): RunSettings {
   const supg = parseSupgRunSettings(raw);
   problems.push(...supg.problems);
   problems.push(...rebuildProblems({ ...method.settings, ...supg.settings }));
+  if (substrate.success && controller && sensors.success)
+    problems.push(
+      ...bilateralProblems({
+        substrate: substrate.data,
+        controller,
+        sensors: sensors.data,
+        ...method.settings,
+        ...supg.settings,
+      }),
+    );
 
   if (
     problems.length > 0 ||

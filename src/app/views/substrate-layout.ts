@@ -5,7 +5,8 @@
  * columns by x (L1 L2 L3 L4 | R4 R3 R2 R1, the spider's left legs on the left, front legs
  * outermost, mirrored as on the body). Rows and columns are labelled when the substrate is the body grid.
  */
-import { LEG_NAMES, LEG_X, MISC_SLOTS, ROWS, SLOT_COUNT, slotXY } from '../../core/layout/body-grid';
+import { miscInputName } from '../../core/layout/bilateral-misc';
+import { LEG_NAMES, LEG_X, ROWS, SLOT_COUNT, slotXY } from '../../core/layout/body-grid';
 import { Layer, nodeCount, nodePoint, type Point, type Substrate } from '../../core/hyperneat/substrate';
 import type { NetworkData } from '../../core/network/network-data';
 
@@ -153,10 +154,6 @@ export function nodeAt(layout: SubstrateLayout, px: number, py: number, slack = 
   return best;
 }
 
-const MISC_NAMES: Record<number, string> = Object.fromEntries(
-  Object.entries(MISC_SLOTS).map(([name, slot]) => [slot, name]),
-);
-
 /** A node's name for the read-out: "input · Femur L2", "input · misc L4 (yaw)", "hidden 12 (x, y)". */
 export function describeNode(s: Substrate, node: number, bodyGrid = isBodyGridSubstrate(s)): string {
   const ni = s.inputs.length;
@@ -166,7 +163,7 @@ export function describeNode(s: Substrate, node: number, bodyGrid = isBodyGridSu
   if (bodyGrid) {
     const row = ROWS[Math.floor(index / LEG_NAMES.length)]!.name;
     const leg = LEG_NAMES[index % LEG_NAMES.length]!;
-    const misc = layer === 'input' && row === 'misc' ? MISC_NAMES[index] : undefined;
+    const misc = layer === 'input' && row === 'misc' ? miscInputName(index, s.symmetry === 'bilateral') : undefined;
     const use = misc ? ` (${misc})` : layer === 'input' && row === 'misc' ? ' (unused)' : '';
     return `${layer} · ${row} ${leg}${use}`;
   }

@@ -9,7 +9,8 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { compileCppn } from '../../core/cppn/cppn-network';
-import { MISC_SLOTS, SLOT_COUNT } from '../../core/layout/body-grid';
+import { miscInputName } from '../../core/layout/bilateral-misc';
+import { LEG_COUNT, SLOT_COUNT } from '../../core/layout/body-grid';
 import { assertDecodes } from '../../core/genome-io/decode-check';
 import { GenomeFileError } from '../../core/genome-io/errors';
 import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrate';
@@ -120,7 +121,7 @@ export async function run(argv: string[]): Promise<number> {
             .map(([k, v]) => `  ${k.padEnd(14)} ${v}`)
             .join('\n') +
           '\n' +
-          inputsLine(report.links_from_input),
+          inputsLine(report.links_from_input, substrate.symmetry === 'bilateral'),
       );
     }
     return 0;
@@ -131,11 +132,13 @@ export async function run(argv: string[]): Promise<number> {
 }
 
 /** Which inputs the network reads; on the body-grid layout (56 inputs), the body signals by name. */
-function inputsLine(fromInput: readonly number[]): string {
+function inputsLine(fromInput: readonly number[], bilateral: boolean): string {
   const read = fromInput.filter((n) => n > 0).length;
+  const misc = Array.from({ length: LEG_COUNT }, (_, slot) => [miscInputName(slot, bilateral), slot] as const);
   const named =
     fromInput.length === SLOT_COUNT
-      ? `; links out of ${Object.entries(MISC_SLOTS)
+      ? `; links out of ${misc
+          .filter(([name]) => name !== undefined)
           .map(([name, slot]) => `${name} ${fromInput[slot]}`)
           .join(', ')}`
       : '';

@@ -16,6 +16,7 @@ import { LINK_CLASS_NAMES, type Substrate } from '../hyperneat/substrate';
 import type { GenomeData } from '../neat/genome-types';
 import { validateNeatSettings } from '../neat/settings';
 import { canonicalJson } from './canonical-json';
+import { bilateralProblems } from '../hyperneat/bilateral';
 import { decodingProblems } from './decode-check';
 import { GenomeFileError } from './errors';
 import { genomeProblems, jsonLocator } from './genome-check';
@@ -103,6 +104,7 @@ function canonical(f: GenomeFile): Record<string, unknown> {
       hiddenActivation: s.hiddenActivation,
       outputActivation: s.outputActivation,
       maxWeight: s.maxWeight,
+      ...(s.symmetry !== undefined ? { symmetry: s.symmetry } : {}),
     },
     controller: {
       activationsPerStep: f.controller.activationsPerStep,
@@ -115,6 +117,9 @@ function canonical(f: GenomeFile): Record<string, unknown> {
         ? { heading: f.controller.heading }
         : {}),
       ...(f.controller.yawGain !== undefined && f.controller.yawGain !== 1 ? { yawGain: f.controller.yawGain } : {}),
+      ...(f.controller.inputLayout !== undefined && f.controller.inputLayout !== 'thesis'
+        ? { inputLayout: f.controller.inputLayout }
+        : {}),
     },
   };
   if (f.sensors !== undefined) {
@@ -195,6 +200,7 @@ export function genomeFileFromJson(json: unknown, file = 'genome file', checks =
     problems.push("esHyperneat: only used with method 'es-hyperneat'");
   if (!parsed.success || problems.length > 0) throw new GenomeFileError(file, problems);
   const f = parsed.data as GenomeFile;
+  problems.push(...bilateralProblems(f));
   problems.push(...genomeProblems(f.genome, jsonLocator('genome')));
   if (problems.length === 0) problems.push(...decodingProblems(f.genome, f.substrate, 'genome', f));
   if (problems.length > 0) throw new GenomeFileError(file, problems);

@@ -14,6 +14,7 @@ import { formatIssues } from '../validation/issues';
 export type RecurrentState = 'flush' | 'keep';
 export type OutputOrigin = 'mid-range' | 'rest-pose';
 export type HeadingReference = 'world' | 'takeover';
+export type InputLayout = 'thesis' | 'bilateral';
 
 export interface NetworkControllerSettings {
   /** Synchronous activations per control step (a signal crosses one link per activation). */
@@ -25,6 +26,11 @@ export interface NetworkControllerSettings {
   heading?: HeadingReference;
   /** The yaw input × this, clamped to [−1, 1], after the heading reference; 1 when absent. */
   yawGain?: number;
+  /**
+   * 'bilateral' (ours): the misc row's body signals in mirrored pairs (core/layout/bilateral-misc.ts),
+   * for a network on a bilateral substrate; 'thesis' when absent (the sensors' own layout).
+   */
+  inputLayout?: InputLayout;
 }
 
 export const DEFAULT_NETWORK_CONTROLLER_SETTINGS: Readonly<NetworkControllerSettings> = Object.freeze({
@@ -45,6 +51,7 @@ export const networkControllerSettingsSchema = z
     outputOrigin: z.enum(['mid-range', 'rest-pose']).optional(),
     heading: z.enum(['world', 'takeover']).optional(),
     yawGain: z.number().positive().max(100).optional(),
+    inputLayout: z.enum(['thesis', 'bilateral']).optional(),
   })
   .strict();
 

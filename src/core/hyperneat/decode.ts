@@ -3,7 +3,8 @@
  * link into a hidden or output node (targets outer, sources inner, in network order inputs,
  * outputs, hidden), the CPPN is queried with [source point, target point, 1] (coordinates padded
  * with zeros to the substrate's largest dimension); the link is expressed when output 0 > 0 and
- * weighs output 1 × maxWeight. The CPPN is settled fully (see cppn-network.ts).
+ * weighs output 1 × maxWeight. The CPPN is settled fully (see cppn-network.ts). A bilateral
+ * substrate (substrate.ts) queries the mirror-invariant x of both ends instead.
  *
  * A decoder owns its scratch (one CPPN input buffer, one output buffer, the query list) and is
  * reused across genomes; decoding allocates only the returned network.
@@ -39,6 +40,8 @@ export class SubstrateDecoder {
   private output: Float64Array;
   private readonly keptSource: Int32Array;
   private readonly keptWeight: Float64Array;
+  /** Bilateral symmetry: each node's side (sign of x), else null (substrate.ts). */
+  private readonly side: Float64Array | null;
 
   constructor(readonly substrate: Substrate) {
     const problems = substrateProblems(substrate);
@@ -66,6 +69,8 @@ export class SubstrateDecoder {
     this.output = new Float64Array(2);
     this.keptSource = new Int32Array(this.queryCount);
     this.keptWeight = new Float64Array(this.queryCount);
+    this.side = substrate.symmetry === 'bilateral' ? new Float64Array(n) : null;
+    if (this.side) for (let v = 0; v < n; v++) this.side[v] = Math.sign(this.points[v * this.dims]!);
   }
 
   /** Compiles the genome's CPPN and decodes it. */
@@ -82,7 +87,7 @@ export class SubstrateDecoder {
     if (cppn.outputCount < 2)
       throw new Error(`the CPPN has ${cppn.outputCount} outputs; decoding needs 2 (link, weight)`);
     if (this.output.length < cppn.outputCount) this.output = new Float64Array(cppn.outputCount);
-    const { input, output, points, dims, querySource, queryTarget, keptSource, keptWeight, nodeCount: n } = this;
+    const { input, output, points, dims, querySource, queryTarget, keptSource, keptWeight, side, nodeCount: n } = this;
     const maxWeight = this.substrate.maxWeight;
     const rowStart = new Int32Array(n + 1);
     input[2 * dims] = 1;
@@ -93,6 +98,11 @@ export class SubstrateDecoder {
       for (let q = queryTarget[t]!, end = queryTarget[t + 1]!; q < end; q++) {
         const s = querySource[q]!;
         for (let k = 0; k < dims; k++) input[k] = points[s * dims + k]!;
+        if (side) {
+          // Mirror-invariant: x → −x on both ends gives the same query.
+          input[0] = Math.abs(input[0]!);
+          input[dims] = points[t * dims]! * side[s]!;
+        }
         cppn.evaluate(input, output);
         if (output[0]! > 0) {
           keptSource[kept] = s;

@@ -112,6 +112,8 @@ export class EsSubstrateDecoder {
   ) {
     this.settings = parseEsSettings(settings);
     const problems = substrateProblems(substrate);
+    if (substrate.symmetry !== undefined)
+      problems.push(`symmetry '${substrate.symmetry}': ES-HyperNEAT places hidden nodes of its own (bilateral.ts)`);
     this.dims = substrateDims(substrate);
     if (this.dims < 2) problems.push('the hidden plane needs a substrate of at least 2 dimensions');
     const io = [...substrate.inputs, ...substrate.outputs];

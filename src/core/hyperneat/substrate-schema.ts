@@ -40,6 +40,7 @@ export const substrateSchema = z
     hiddenActivation: activationIdSchema,
     outputActivation: activationIdSchema,
     maxWeight: z.number().positive(),
+    symmetry: z.literal('bilateral').optional(),
   })
   .strict()
   .superRefine((s, ctx) => {

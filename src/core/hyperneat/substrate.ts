@@ -47,6 +47,12 @@ export interface Substrate {
   outputActivation: ActivationId;
   /** A link's weight is CPPN output 1 times this (MultiNEAT's m_max_weight_and_bias). */
   maxWeight: number;
+  /**
+   * 'bilateral' (ours): the CPPN sees x of a link as the source's |x| and the target's x on the
+   * source's side (x_t · sign x_s), so a link and its mirror image (x → −x) weigh the same and
+   * the network is left-right symmetric by construction (bilateral.ts). Absent: MultiNEAT's query.
+   */
+  symmetry?: 'bilateral';
 }
 
 export const ALL_LINK_CLASSES: Readonly<SubstrateLinkClasses> = Object.freeze({
@@ -132,6 +138,29 @@ export function substrateProblems(s: Substrate): string[] {
     problems.push(`outputActivation: unknown activation id ${s.outputActivation}`);
   if (!Number.isFinite(s.maxWeight) || s.maxWeight <= 0)
     problems.push(`maxWeight: must be a positive number, got ${s.maxWeight}`);
+  if (s.symmetry === 'bilateral') problems.push(...mirrorProblems(s));
+  return problems;
+}
+
+/**
+ * A bilateral substrate needs every node off the midline (x ≠ 0: a node on it has no side) and
+ * the mirror image (x negated) of every node in the same layer, or the network cannot be symmetric.
+ */
+function mirrorProblems(s: Substrate): string[] {
+  const problems: string[] = [];
+  for (const [name, layer] of [
+    ['inputs', s.inputs],
+    ['hidden', s.hidden],
+    ['outputs', s.outputs],
+  ] as const) {
+    const points = new Set(layer.map((p) => p.join(',')));
+    layer.forEach((p, i) => {
+      const x = p[0] ?? 0;
+      if (x === 0) problems.push(`${name}[${i}]: on the midline (x = 0), which a bilateral substrate cannot have`);
+      else if (!points.has([-x, ...p.slice(1)].join(',')))
+        problems.push(`${name}[${i}]: no mirror image (x = ${-x}) in ${name}, which a bilateral substrate needs`);
+    });
+  }
   return problems;
 }
 
