@@ -60,13 +60,18 @@ describe('training provenance', () => {
     expect(compose('walk', 60, 2, first, WALK_STAGES)).toEqual(recorded('walk-r9'));
   });
 
-  it('every settings file in training/ loads (named by its task), its lead-in files found', () => {
-    const files = readdirSync(new URL('training/', ROOT)).filter((f) => f.endsWith('.settings.json'));
-    expect(files.length).toBeGreaterThan(0);
+  it('every settings file in training/ and docs/data/ loads (named by its task), its lead-in files found', () => {
+    const dirs = ['training/', 'docs/data/steering/', 'docs/data/levers/'];
+    const files = dirs.flatMap((dir) =>
+      readdirSync(new URL(dir, ROOT))
+        .filter((f) => f.endsWith('.settings.json'))
+        .map((f) => dir + f),
+    );
+    expect(files.length).toBeGreaterThan(dirs.length);
     for (const f of files) {
       // A settings file's stages are the trainer's to run (as `train` reads them); the rest are overrides.
-      const { stages, ...o } = settingsFile(`training/${f}`) as RunSettingsOverrides & { stages?: unknown };
-      const task: TaskName = f.startsWith('stand') ? 'stand' : 'walk';
+      const { stages, ...o } = settingsFile(f) as RunSettingsOverrides & { stages?: unknown };
+      const task: TaskName = f.includes('/stand') ? 'stand' : 'walk';
       expect(() => defaultRunSettings(task, o), f).not.toThrow();
       if (stages !== undefined) expect(() => parseStagePlan(stages), f).not.toThrow();
     }

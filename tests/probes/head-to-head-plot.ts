@@ -1,5 +1,5 @@
 // Probe (not a test): issue 14 item 5's head-to-head, read back from its run logs. Reads
-// training/runs/h2h/<arm>-s<seed>.log.jsonl (and <arm>-s<seed>.replay60.json where present), writes
+// docs/data/h2h/<arm>-s<seed>.log.jsonl (and <arm>-s<seed>.replay60.json where present), writes
 // docs/img/head-to-head.svg (best 15-s distance per generation: median over seeds per arm, thin line per
 // seed) and prints the markdown table rows of docs/future-work.md. Minutes are the wall time of the
 // run's train commands, summed from commands.txt's END lines since its last fresh START (a resumed
@@ -9,7 +9,7 @@ import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { judgeWalker, WALKER_BAR } from '../../src/evolution/walker-bar';
 import { median } from '../../src/core/math/median';
 
-const DIR = 'training/runs/h2h';
+const DIR = 'docs/data/h2h';
 const SVG = 'docs/img/head-to-head.svg';
 const ARMS = [
   { key: 'hyperneat', label: 'HyperNEAT', colour: '#1f77b4' },
