@@ -49,8 +49,8 @@ export class NetworkController implements Controller {
   readonly settings: Readonly<NetworkControllerSettings>;
   /** Added to every output when outputOrigin is 'rest-pose', else null. */
   private readonly origin: Float64Array | null;
-  /** The inputs with the yaw re-referenced (heading 'takeover') or scaled (yawGain), or laid out bilaterally; else null. */
-  private readonly relative: Float64Array | null;
+  /** Scratch for the inputs as the network reads them, when that differs from the sensors' (networkInputs); else null. */
+  private readonly prepared: Float64Array | null;
   private readonly bilateral: boolean;
   private readonly yawGain: number;
   /** The yaw input at the last takeover; NaN until the first act after a reset. */
@@ -80,7 +80,7 @@ export class NetworkController implements Controller {
     }
     this.yawGain = this.settings.yawGain ?? 1;
     this.bilateral = this.settings.inputLayout === 'bilateral';
-    this.relative =
+    this.prepared =
       this.settings.heading === 'takeover' || this.yawGain !== 1 || this.bilateral
         ? new Float64Array(SLOT_COUNT)
         : null;
@@ -101,7 +101,7 @@ export class NetworkController implements Controller {
   act(inputs: Float64Array, _time: number, outputs: Float64Array): void {
     const net = this.network;
     if (this.settings.recurrentState === 'flush') net.flush();
-    net.setInputs(this.relative ? this.relativeInputs(inputs) : inputs);
+    net.setInputs(this.prepared ? this.networkInputs(inputs, this.prepared) : inputs);
     net.activateTimes(this.settings.activationsPerStep);
     net.readOutputs(outputs);
     this.supg?.apply(inputs, outputs);
@@ -113,7 +113,7 @@ export class NetworkController implements Controller {
    * The inputs with the yaw measured from the takeover heading (wrapped to (−1, 1]) and scaled by
    * yawGain, then with inputLayout 'bilateral' the misc row in mirrored pairs.
    */
-  private relativeInputs(inputs: Float64Array): Float64Array {
+  private networkInputs(inputs: Float64Array, out: Float64Array): Float64Array {
     let d = inputs[MISC_SLOTS.yaw]!;
     if (this.settings.heading === 'takeover') {
       if (Number.isNaN(this.yawAtTakeover)) this.yawAtTakeover = d;
@@ -125,7 +125,6 @@ export class NetworkController implements Controller {
       const v = d * this.yawGain;
       d = v > 1 ? 1 : v < -1 ? -1 : v;
     }
-    const out = this.relative!;
     out.set(inputs);
     out[MISC_SLOTS.yaw] = d;
     if (this.bilateral) toBilateralMisc(out);
