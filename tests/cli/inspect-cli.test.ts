@@ -34,7 +34,26 @@ describe('inspect', () => {
     const text = await inspect(file);
     expect(text.status).toBe(0);
     const read = json.links_from_input.filter((n) => n > 0).length;
-    expect(text.stdout).toContain(`inputs read: ${read} of 56; links out of pitch 0, roll 0, yaw 0,`);
+    expect(text.stdout).toContain(
+      `inputs read: ${read} of 56, ${read} reaching a joint's output within 8 activations;`,
+    );
+    expect(text.stdout).toContain('links out of (joint outputs reached): pitch 0 (0), roll 0 (0), yaw 0 (0),');
+  });
+
+  it('tells a read input from one that reaches a joint: this walker links its yaw only into dead ends', async () => {
+    // The bilateral seed-1 walker (docs/data/levers/bilateral-seed-1.walker.json): 16 links out of each
+    // yaw input, all into hidden nodes with no path to a joint's output, so no gain changes its walk.
+    const file = `${ROOT}tests/fixtures/genomes/bilateral-yaw-dead-end-walker.json`;
+    const json = JSON.parse((await inspect(file, '--json')).stdout) as Report & {
+      outputs_reached_from_input: number[];
+    };
+    const [yaw, mirrorYaw] = [1, 5]; // the bilateral misc row: yaw, −yaw
+    expect(json.links_from_input[yaw]).toBeGreaterThan(0);
+    expect([json.outputs_reached_from_input[yaw], json.outputs_reached_from_input[mirrorYaw]]).toEqual([0, 0]);
+    expect(Math.max(...json.outputs_reached_from_input)).toBeGreaterThan(0); // its clock does reach the joints
+    const text = (await inspect(file)).stdout;
+    expect(text).toMatch(/, yaw \d+ \(0\), sin \d+ \(\d+\), /);
+    expect(text).toContain('−yaw');
   });
 
   it('a missing file exits 1 and names it', async () => {

@@ -10,14 +10,14 @@ import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { compileCppn } from '../../core/cppn/cppn-network';
 import { miscInputName } from '../../core/layout/bilateral-misc';
-import { LEG_COUNT, SLOT_COUNT } from '../../core/layout/body-grid';
+import { LEG_COUNT, LEG_NAMES, SEGMENT_COUNT, SLOT_COUNT, jointSlot } from '../../core/layout/body-grid';
 import { assertDecodes } from '../../core/genome-io/decode-check';
 import { GenomeFileError } from '../../core/genome-io/errors';
 import { parseMultineatSubstrate } from '../../core/genome-io/multineat-substrate';
 import { SubstrateDecoder } from '../../core/hyperneat/decode';
 import { compileEsCppn, EsSubstrateDecoder } from '../../core/hyperneat/es-decode';
 import { timeSliceCppn } from '../../core/hyperneat/supg-cppn';
-import { networkStats } from '../../core/hyperneat/network-stats';
+import { networkStats, type NetworkStats } from '../../core/hyperneat/network-stats';
 import { THESIS_SUBSTRATE, type Substrate } from '../../core/hyperneat/substrate';
 import { substrateSchema } from '../../core/hyperneat/substrate-schema';
 import { formatIssues } from '../../core/validation/issues';
@@ -94,8 +94,12 @@ export async function run(argv: string[]): Promise<number> {
     const net = es
       ? new EsSubstrateDecoder(substrate, loaded.file.esHyperneat).decodeCppn(linkCppn)
       : new SubstrateDecoder(substrate).decodeCppn(linkCppn);
+    // On the body grid: what each input can change within one control step (the joints' outputs).
+    const activations = loaded.kind === 'genome-file' ? loaded.file.controller.activationsPerStep : 8;
+    const bodyGrid = substrate.inputs.length === SLOT_COUNT && substrate.outputs.length === SLOT_COUNT;
+    const reach = bodyGrid ? { activations, outputs: JOINT_OUTPUTS.map((slot) => SLOT_COUNT + slot) } : undefined;
     const report = {
-      ...networkStats(net, substrate),
+      ...networkStats(net, substrate, reach),
       cppn: {
         neurons: loaded.genome.neurons.length,
         links: loaded.genome.links.length,
@@ -121,7 +125,7 @@ export async function run(argv: string[]): Promise<number> {
             .map(([k, v]) => `  ${k.padEnd(14)} ${v}`)
             .join('\n') +
           '\n' +
-          inputsLine(report.links_from_input, substrate.symmetry === 'bilateral'),
+          inputsLine(report, activations, substrate.symmetry === 'bilateral'),
       );
     }
     return 0;
@@ -131,16 +135,28 @@ export async function run(argv: string[]): Promise<number> {
   }
 }
 
+/** The 40 body-grid slots whose outputs drive a joint. */
+const JOINT_OUTPUTS = LEG_NAMES.flatMap((_, leg) =>
+  Array.from({ length: SEGMENT_COUNT }, (_, segment) => jointSlot(leg, segment)),
+);
+
 /** Which inputs the network reads; on the body-grid layout (56 inputs), the body signals by name. */
-function inputsLine(fromInput: readonly number[], bilateral: boolean): string {
+function inputsLine(
+  report: Pick<NetworkStats, 'links_from_input' | 'outputs_reached_from_input'>,
+  activations: number,
+  bilateral: boolean,
+): string {
+  const fromInput = report.links_from_input;
+  const reached = report.outputs_reached_from_input;
   const read = fromInput.filter((n) => n > 0).length;
+  if (!reached) return `inputs read: ${read} of ${fromInput.length}\n`;
   const misc = Array.from({ length: LEG_COUNT }, (_, slot) => [miscInputName(slot, bilateral), slot] as const);
-  const named =
-    fromInput.length === SLOT_COUNT
-      ? `; links out of ${misc
-          .filter(([name]) => name !== undefined)
-          .map(([name, slot]) => `${name} ${fromInput[slot]}`)
-          .join(', ')}`
-      : '';
-  return `inputs read: ${read} of ${fromInput.length}${named}\n`;
+  const named = misc
+    .filter(([name]) => name !== undefined)
+    .map(([name, slot]) => `${name} ${fromInput[slot]} (${reached[slot]})`)
+    .join(', ');
+  return (
+    `inputs read: ${read} of ${fromInput.length}, ${reached.filter((n) => n > 0).length} reaching a joint's output within ` +
+    `${activations} activations; links out of (joint outputs reached): ${named}\n`
+  );
 }

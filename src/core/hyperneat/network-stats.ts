@@ -24,9 +24,44 @@ export interface NetworkStats {
    * network ignores (a walker whose yaw input has none cannot correct its heading, whatever gain).
    */
   links_from_input: number[];
+  /**
+   * Per input, how many of the outputs asked about (`reach.outputs`) it reaches by a path of at
+   * most `reach.activations` links — what it can change within one control step. A link into a
+   * node that leads nowhere is read but does nothing. Only when `reach` is given.
+   */
+  outputs_reached_from_input?: number[];
 }
 
-export function networkStats(net: NetworkData, substrate: Substrate): NetworkStats {
+/** Which outputs matter (network node indices) and how many activations a control step runs. */
+export interface ReachQuery {
+  activations: number;
+  outputs: readonly number[];
+}
+
+/** Per input, the outputs of `reach` it reaches within `reach.activations` links (synchronous activation). */
+export function outputsReachedFromInput(net: NetworkData, inputCount: number, reach: ReachQuery): number[] {
+  let now = new Uint8Array(net.nodeCount);
+  let next = new Uint8Array(net.nodeCount);
+  return Array.from({ length: inputCount }, (_, input) => {
+    now.fill(0);
+    now[input] = 1;
+    for (let a = 0; a < reach.activations; a++) {
+      next.set(now); // a node that carries the signal keeps it (inputs hold, and every later step re-reads)
+      for (let t = 0; t < net.nodeCount; t++) {
+        if (next[t]) continue;
+        for (let e = net.rowStart[t]!; e < net.rowStart[t + 1]!; e++)
+          if (now[net.source[e]!]) {
+            next[t] = 1;
+            break;
+          }
+      }
+      [now, next] = [next, now];
+    }
+    return reach.outputs.reduce((n, o) => n + now[o]!, 0);
+  });
+}
+
+export function networkStats(net: NetworkData, substrate: Substrate, reach?: ReachQuery): NetworkStats {
   const counts = new Array<number>(LINK_CLASS_KEYS.length).fill(0);
   const fromInput = new Array<number>(substrate.inputs.length).fill(0);
   for (let t = 0; t < net.nodeCount; t++) {
@@ -49,5 +84,6 @@ export function networkStats(net: NetworkData, substrate: Substrate): NetworkSta
       number
     >,
     links_from_input: fromInput,
+    ...(reach ? { outputs_reached_from_input: outputsReachedFromInput(net, substrate.inputs.length, reach) } : {}),
   };
 }
