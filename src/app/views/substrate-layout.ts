@@ -6,8 +6,15 @@
  * outermost, mirrored as on the body). Rows and columns are labelled when the substrate is the body grid.
  */
 import { miscInputName } from '../../core/layout/bilateral-misc';
-import { LEG_NAMES, LEG_X, ROWS, SLOT_COUNT, slotXY } from '../../core/layout/body-grid';
-import { Layer, nodeCount, nodePoint, type Point, type Substrate } from '../../core/hyperneat/substrate';
+import { LEG_NAMES, LEG_X, ROWS } from '../../core/layout/body-grid';
+import {
+  Layer,
+  isBodyGridLayer,
+  nodeCount,
+  nodePoint,
+  type Point,
+  type Substrate,
+} from '../../core/hyperneat/substrate';
 import type { NetworkData } from '../../core/network/network-data';
 
 /**
@@ -57,13 +64,7 @@ export interface LayoutMargins {
 
 /** Is every layer the 7×8 body grid in slot order (so rows and columns can be named)? */
 export function isBodyGridSubstrate(s: Substrate): boolean {
-  const same = (layer: readonly Point[]): boolean =>
-    layer.length === SLOT_COUNT &&
-    layer.every((p, i) => {
-      const { x, y } = slotXY(i);
-      return Math.abs((p[0] ?? 0) - x) < 1e-6 && Math.abs((p[1] ?? 0) - y) < 1e-6;
-    });
-  return same(s.inputs) && same(s.hidden) && same(s.outputs);
+  return isBodyGridLayer(s.inputs) && isBodyGridLayer(s.hidden) && isBodyGridLayer(s.outputs);
 }
 
 const PANEL_ORDER = [

@@ -18,7 +18,7 @@ import { SubstrateDecoder } from '../../core/hyperneat/decode';
 import { compileEsCppn, EsSubstrateDecoder } from '../../core/hyperneat/es-decode';
 import { timeSliceCppn } from '../../core/hyperneat/supg-cppn';
 import { networkStats, type NetworkStats } from '../../core/hyperneat/network-stats';
-import { THESIS_SUBSTRATE, type Substrate } from '../../core/hyperneat/substrate';
+import { THESIS_SUBSTRATE, isBodyGridLayer, type Substrate } from '../../core/hyperneat/substrate';
 import { substrateSchema } from '../../core/hyperneat/substrate-schema';
 import { formatIssues } from '../../core/validation/issues';
 import { parseAnyGenome, parseGenomeFile } from '../../evolution/genome-files';
@@ -96,7 +96,7 @@ export async function run(argv: string[]): Promise<number> {
       : new SubstrateDecoder(substrate).decodeCppn(linkCppn);
     // On the body grid: what each input can change within one control step (the joints' outputs).
     const activations = loaded.kind === 'genome-file' ? loaded.file.controller.activationsPerStep : 8;
-    const bodyGrid = substrate.inputs.length === SLOT_COUNT && substrate.outputs.length === SLOT_COUNT;
+    const bodyGrid = isBodyGridLayer(substrate.inputs) && isBodyGridLayer(substrate.outputs);
     const reach = bodyGrid ? { activations, outputs: JOINT_OUTPUTS.map((slot) => SLOT_COUNT + slot) } : undefined;
     const report = {
       ...networkStats(net, substrate, reach),

@@ -115,16 +115,32 @@ export function cppnInputCount(s: Substrate): number {
   return 2 * substrateDims(s) + 1;
 }
 
+/** The three layers with their field names, for messages that name the point. */
+function namedLayers(s: Substrate): readonly (readonly [string, readonly Point[]])[] {
+  return [
+    ['inputs', s.inputs],
+    ['hidden', s.hidden],
+    ['outputs', s.outputs],
+  ];
+}
+
+/** Is this layer the 7×8 body grid in slot order (so its rows and columns can be named)? */
+export function isBodyGridLayer(layer: readonly Point[]): boolean {
+  return (
+    layer.length === SLOT_COUNT &&
+    layer.every((p, i) => {
+      const { x, y } = slotXY(i);
+      return Math.abs((p[0] ?? 0) - x) < 1e-6 && Math.abs((p[1] ?? 0) - y) < 1e-6;
+    })
+  );
+}
+
 /** Every problem with a substrate (empty when it is usable), each naming the field. */
 export function substrateProblems(s: Substrate): string[] {
   const problems: string[] = [];
   if (s.inputs.length === 0) problems.push('inputs: at least one input node is needed');
   if (s.outputs.length === 0) problems.push('outputs: at least one output node is needed');
-  for (const [name, layer] of [
-    ['inputs', s.inputs],
-    ['hidden', s.hidden],
-    ['outputs', s.outputs],
-  ] as const) {
+  for (const [name, layer] of namedLayers(s)) {
     layer.forEach((p, i) => {
       if (p.length === 0) problems.push(`${name}[${i}]: a point needs at least one coordinate`);
       p.forEach((c, k) => {
@@ -148,11 +164,7 @@ export function substrateProblems(s: Substrate): string[] {
  */
 function mirrorProblems(s: Substrate): string[] {
   const problems: string[] = [];
-  for (const [name, layer] of [
-    ['inputs', s.inputs],
-    ['hidden', s.hidden],
-    ['outputs', s.outputs],
-  ] as const) {
+  for (const [name, layer] of namedLayers(s)) {
     const points = new Set(layer.map((p) => p.join(',')));
     layer.forEach((p, i) => {
       const x = p[0] ?? 0;
