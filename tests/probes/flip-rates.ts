@@ -10,6 +10,7 @@ import { parseGenomeFile } from '../../src/core/genome-io/genome-file';
 import { LEG_NAMES, SEGMENT_COUNT, SEGMENT_NAMES } from '../../src/core/layout/body-grid';
 import { median } from '../../src/core/math/median';
 import { replayGenome } from '../../src/evolution/replay';
+import { VibrationMeter } from '../../src/sim/tasks/vibration';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
@@ -22,28 +23,23 @@ const seconds = Number(values.seconds);
 const r = replayGenome({ ...file, task: file.task ?? 'walk' }, seconds, { trace: true });
 const t = r.trace!;
 const joints = 40;
-const flips = new Array<number>(joints).fill(0);
+// The walk task's own meter, fed as the task feeds it: each step's targets against the angles before it.
+const meter = new VibrationMeter(5);
 const gaps: number[][] = Array.from({ length: joints }, () => []);
-const dir = new Array<number>(joints).fill(0);
-for (let k = 1; k < t.steps; k++)
-  for (let j = 0; j < joints; j++) {
-    const angleBefore = t.jointAngles[(k - 1) * joints + j]!;
-    const target = t.targets[k * joints + j]!;
-    const d = target > angleBefore ? 1 : 0;
-    if (d !== dir[j]) flips[j]!++;
-    dir[j] = d;
-    gaps[j]!.push((Math.abs(target - angleBefore) * 180) / Math.PI);
-  }
-let vibrating = 0;
+for (let k = 1; k < t.steps; k++) {
+  const before = t.jointAngles.subarray((k - 1) * joints, k * joints);
+  const targets = t.targets.subarray(k * joints, (k + 1) * joints);
+  meter.record(targets, before);
+  for (let j = 0; j < joints; j++) gaps[j]!.push((Math.abs(targets[j]! - before[j]!) * 180) / Math.PI);
+}
 for (let seg = 0; seg < SEGMENT_COUNT; seg++) {
   const row = LEG_NAMES.map((_, leg) => {
     const j = leg * SEGMENT_COUNT + seg;
-    const hz = flips[j]! / seconds;
-    if (hz > 5) vibrating++;
+    const hz = meter.flipCount(j) / seconds;
     return `${hz.toFixed(1).padStart(5)}/${median(gaps[j]!).toFixed(1).padStart(5)}°`;
   });
   console.log(`${SEGMENT_NAMES[seg]!.padEnd(10)} ${row.join(' ')}`);
 }
 console.log(
-  `legs ${LEG_NAMES.join('  ')}; vibrating joints ${vibrating} of 40 (factor ${(1 - vibrating / 40).toFixed(3)})`,
+  `legs ${LEG_NAMES.join('  ')}; vibrating joints ${meter.vibratingJoints(seconds)} of 40 (factor ${meter.factor(seconds).toFixed(3)})`,
 );
