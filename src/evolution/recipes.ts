@@ -1,10 +1,10 @@
 /**
  * Named recipes: the run-settings overrides a run starts from, and for a staged recipe its
- * training stages (stages.ts). 'ours' is, for walking, a curriculum modelled on the bundled
- * walker's hand-chained stages (src/evolution/recipes/walk-curriculum.settings.json: 30-s
- * episodes after a stander lead-in, then, by a rule written in the file, 60-s episodes judged by
- * the worse of two starts — one of them the walk bar's own — bred without clones and with the yaw
- * input doubled; docs/training.md says why) and, for standing, the bundled
+ * training stages (stages.ts). 'ours' is, for walking, a two-stage curriculum on a left-right
+ * symmetric network with the yaw input doubled (src/evolution/recipes/walk-curriculum.settings.json:
+ * 30-s episodes after a stander lead-in, then, by a rule written in the file, 30-s episodes judged
+ * by the worse of two starts — one of them the walk bar's own — bred without clones;
+ * docs/training.md says why) and, for standing, the bundled
  * stander's recipe (stand-rest-switch.settings.json) — the very files `cli train --settings`
  * reads, imported here so that they are the one source. A lead-in genome named by its path in a
  * file is imported here too and inlined, so the app needs no file beside it.
@@ -23,7 +23,7 @@ export const RECIPES = ['ours', 'thesis'] as const;
 export type Recipe = (typeof RECIPES)[number];
 
 export const RECIPE_LABELS: Readonly<Record<Recipe, string>> = {
-  ours: 'ours (walk: a 2-stage curriculum)',
+  ours: 'ours (walk: a symmetric 2-stage curriculum)',
   thesis: 'thesis (as published)',
 };
 

@@ -36,7 +36,7 @@ describe('recipes', () => {
     expect(recipeOverrides('stand', 'ours')).toEqual(recipeFile('stand-rest-switch.settings.json'));
     const s = recipeStages('walk', 'ours')!;
     s[1]!.name = 'changed';
-    expect(recipeStages('walk', 'ours')![1]!.name).toBe('robust-yaw2');
+    expect(recipeStages('walk', 'ours')![1]!.name).toBe('robust-30');
   });
 
   it('needs no file beside it (every lead-in genome inlined), so the app can bundle it', () => {
@@ -48,28 +48,32 @@ describe('recipes', () => {
 
   it("walk 'ours': 2 stages, each applying to the one before (as the run checks before it starts)", () => {
     const plan = recipeStages('walk', 'ours')!;
-    expect(plan.map((s) => s.name)).toEqual(['walk-30', 'robust-yaw2']);
+    expect(plan.map((s) => s.name)).toEqual(['walk-30', 'robust-30']);
     const settings = defaultRunSettings('walk', recipeOverrides('walk', 'ours'));
     expect(settings.neat.populationSize).toBe(60);
     expect(settings.evaluation.leadIn).not.toBeNull();
   });
 
-  it("walk 'ours' at the bundled walker's seed, in its last stage, is walk-r8's settings and the three levers", () => {
-    // walk-r8 (stage 3 of the hand-chained curriculum) is the walker bundled before walk-r9; the
-    // recipe's last stage judges as it did, and also from the walk bar's own start (one trial
-    // without a lead-in), breeds without clones and doubles the yaw input (docs/benchmarks.md,
-    // "Levers, session 8").
-    let s = defaultRunSettings('walk', { ...recipeOverrides('walk', 'ours'), seed: 2 });
-    for (const stage of recipeStages('walk', 'ours')!.slice(1)) s = applyStageOverrides(s, stageOverrides(stage));
+  it("walk 'ours': a symmetric network with the yaw input doubled throughout; the last stage is walk-r8's judging from the bar's start too", () => {
+    // docs/benchmarks.md, "Levers, session 11": bilateral substrate and inputs, yaw gain 2 from
+    // generation 0, 30-s episodes in both stages; the last judges by the worse of a start after
+    // walk-r8's 0–3 s stander lead-in and one from the walk bar's own start, and breeds no clones.
+    const first = defaultRunSettings('walk', { ...recipeOverrides('walk', 'ours'), seed: 2 });
+    let last = first;
+    for (const stage of recipeStages('walk', 'ours')!.slice(1)) last = applyStageOverrides(last, stageOverrides(stage));
+    for (const s of [first, last]) {
+      expect(s.substrate.symmetry).toBe('bilateral');
+      expect(s.controller).toMatchObject({ inputLayout: 'bilateral', yawGain: 2, outputOrigin: 'rest-pose' });
+      expect(s.task.seconds).toBe(30);
+    }
+    expect(first.evaluation.trials).toBe(1);
+    expect(first.neat.allowClones).toBe(true);
     const r8 = parseRunSettings(read('training/runs/walk-r8.run-settings.json'));
-    const levers = {
-      ...r8,
-      evaluation: { ...r8.evaluation, trialsWithoutLeadIn: 1 },
-      neat: { ...r8.neat, allowClones: false },
-      controller: { ...r8.controller, yawGain: 2 },
-    };
-    expect(JSON.parse(JSON.stringify(s))).toEqual(JSON.parse(JSON.stringify(levers)));
-    expect(r8.neat.allowClones).toBe(true);
+    expect(JSON.parse(JSON.stringify(last.evaluation))).toEqual(
+      JSON.parse(JSON.stringify({ ...r8.evaluation, trialsWithoutLeadIn: 1 })),
+    );
+    expect(last.neat).toEqual({ ...first.neat, allowClones: false });
+    expect(JSON.parse(JSON.stringify(last.task))).toEqual(JSON.parse(JSON.stringify(first.task)));
   });
 
   it("gives the first stage's episode length: walk 30 s ('ours') or 15 s ('thesis'), stand 10 s", () => {
