@@ -163,10 +163,16 @@ export class SaveReporter implements EvolutionReporter {
   }
 }
 
-/** A line on stderr when a staged run moves on to its next stage. */
+/** A line on stderr when a staged run moves on to its next stage or starts its search over. */
 export class StageReporter implements EvolutionReporter {
   onGenerationEnd(record: GenerationRecord, run: EvolutionRun): void {
     const s = record.stage;
+    if (s?.restarted) {
+      process.stderr.write(
+        `\nstage ${s.index + 1} '${s.name}': ${s.restarted}; the search starts over with a fresh population\n`,
+      );
+      return;
+    }
     if (!s?.ended || !run.stage) return;
     const next = run.stage.plan[run.stage.index]!;
     process.stderr.write(

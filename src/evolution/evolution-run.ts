@@ -15,6 +15,7 @@ import { cppnGenomeInit, parseRunSettings, type RunSettings } from './run-settin
 import {
   applyStageOverrides,
   checkStagesApply,
+  restartDue,
   stageEnds,
   stageOverrides,
   type StageOverrides,
@@ -41,7 +42,7 @@ export interface GenerationRecord {
   /** The best genome's replay figures (first trial). */
   bestSummary: GenomeEvaluation['trials'][number]['summary'] | null;
   /** Staged runs only: the stage this generation was evaluated in, and why the run moved on after it. */
-  stage?: { index: number; name: string; ended?: string };
+  stage?: { index: number; name: string; ended?: string; restarted?: string };
   /**
    * Novelty-search runs only: the archive and sparseness figures. best, mean, median and
    * bestGenomeId above stay the task's fitness; selection saw the search scores.
@@ -176,8 +177,10 @@ export class EvolutionRun {
     const record = this.score(generation, outcomes);
     this.population.epoch();
     const moveOn = this.staging ? this.markStage(record) : false;
+    const restart = this.staging && !moveOn ? this.markRestart(record) : false;
     this.records.push(record);
     if (moveOn) this.enterNextStage();
+    if (restart) this.restartSearch();
     for (const r of reporters) await r.onGenerationEnd?.(record, this);
     return record;
   }
@@ -189,6 +192,22 @@ export class EvolutionRun {
     const ended = stage.until ? stageEnds(stage.until, [...this.records.slice(s.enteredAt), record]) : null;
     record.stage = { index: s.index, name: stage.name, ...(ended !== null ? { ended } : {}) };
     return ended !== null;
+  }
+
+  /** Notes in the generation's record that its stage's restart rule fires now; true when it does. */
+  private markRestart(record: GenerationRecord): boolean {
+    const s = this.staging!;
+    const rule = s.plan[s.index]!.restart;
+    const why = rule ? restartDue(rule, [...this.records.slice(s.enteredAt), record]) : null;
+    if (why === null) return false;
+    record.stage = { ...record.stage!, restarted: why };
+    return true;
+  }
+
+  /** A fresh first generation in the same stage, counted from now (Population.restart). */
+  private restartSearch(): void {
+    this.population.restart();
+    this.staging = { ...this.staging!, enteredAt: this.population.generation };
   }
 
   /** Moves on to the next stage between generations, as nextStage does (its run is this one's state). */

@@ -32,6 +32,18 @@ const ruleSchema = z
   });
 export type StageRule = z.output<typeof ruleSchema>;
 
+/**
+ * When the first stage starts the search over: after `afterGenerations` generations (since the
+ * run or the last restart) in which no champion went `unlessChampionDistance` along +z. A seed
+ * whose first generations found nothing that walks rarely finds it later (a population of slow
+ * shufflers); a fresh one from the same generator often does.
+ */
+const restartSchema = z.strictObject({
+  afterGenerations: z.number().int().min(1).max(100_000),
+  unlessChampionDistance: z.number().finite(),
+});
+export type RestartRule = z.output<typeof restartSchema>;
+
 const overridesSchema = z.record(z.string(), z.unknown());
 
 /** The parts of the run settings a stage (or a `--next-stage` file) may change. */
@@ -48,6 +60,8 @@ const stageSchema = z.strictObject({
   neat: overridesSchema.optional(),
   /** When the stage ends; the last stage has none (it runs until the run stops). */
   until: ruleSchema.optional(),
+  /** First stage only: when to start the search over with a fresh population. */
+  restart: restartSchema.optional(),
 });
 export type Stage = z.output<typeof stageSchema>;
 
@@ -61,6 +75,8 @@ export const stagePlanSchema = z
       if (i < last && !s.until) ctx.addIssue({ code: 'custom', message: 'needs an until rule', path: [i, 'until'] });
       if (i === last && s.until)
         ctx.addIssue({ code: 'custom', message: 'the last stage has no until rule', path: [i, 'until'] });
+      if (i > 0 && s.restart)
+        ctx.addIssue({ code: 'custom', message: 'only the first stage may restart the search', path: [i, 'restart'] });
       if (i === 0)
         for (const key of STAGE_OVERRIDE_KEYS)
           if (s[key])
@@ -138,6 +154,16 @@ export function stageEnds(rule: StageRule, records: readonly StageEvidence[]): s
     .filter((s) => s !== null)
     .join(' and ');
   return hold > 1 ? `${what} in ${hold} generations in a row` : what;
+}
+
+/**
+ * Whether `rule` starts the search over after the last of `records` (the generations since the
+ * stage began or last restarted): the reason, for the log, or null to go on.
+ */
+export function restartDue(rule: RestartRule, records: readonly StageEvidence[]): string | null {
+  if (records.length < rule.afterGenerations) return null;
+  if (records.some((r) => (r.bestSummary?.distance_z ?? -Infinity) >= rule.unlessChampionDistance)) return null;
+  return `no champion went ${rule.unlessChampionDistance} in ${records.length} generations`;
 }
 
 /** A stage's overrides, in the form EvolutionRun.nextStage takes. */

@@ -13,6 +13,7 @@ import { defaultRunSettings, type RunSettings } from '../../src/evolution/run-se
 import { SerialEvaluator } from '../../src/evolution/serial-evaluator';
 import { StageEvaluator } from '../../src/evolution/stage-evaluator';
 import { parseStagePlan } from '../../src/evolution/stages';
+import type { GenomeData } from '../../src/core/neat/genome-types';
 
 // Tiny episodes: a test, not a training run. Rules chosen to fire at known generations: 'a' after
 // two generations; 'b' once its champion has gone at least −1000 (any summary) twice in a row.
@@ -156,6 +157,81 @@ describe('a staged run', () => {
     expect(run.stage).toBeNull();
     expect(run.generation).toBe(3);
   });
+
+  it(
+    'starts the search over by its restart rule: logged, counted anew, reproducible from a checkpoint',
+    async () => {
+      // No champion goes 1000 units in 0.25 s: the rule fires after every second generation of 'a'.
+      const plan = parseStagePlan([
+        { name: 'a', until: { maxGenerations: 3 }, restart: { afterGenerations: 2, unlessChampionDistance: 1000 } },
+        { name: 'b' },
+      ]);
+      const restarting = () => EvolutionRun.create(SETTINGS).staged({ plan, index: 0, enteredAt: 0 });
+      const run = restarting();
+      let atGeneration2: GenomeData[] = [];
+      const idsBefore: number[] = [];
+      let checkpointAt3Restarting = '';
+      await evolve(run, evaluatorFor(run, 0), {
+        untilGeneration: 3,
+        reporters: [
+          {
+            onGenerationStart: (g, genomes) => {
+              if (g === 2) atGeneration2 = genomes.map((x) => structuredClone(x));
+              else idsBefore.push(...genomes.map((x) => x.id));
+            },
+            onGenerationEnd: (_r, r) => {
+              if (r.generation === 3) checkpointAt3Restarting = JSON.stringify(makeCheckpoint(r));
+            },
+          },
+        ],
+      });
+      const why = 'no champion went 1000 in 2 generations';
+      expect(run.history.map((r) => r.stage)).toEqual([
+        { index: 0, name: 'a' },
+        { index: 0, name: 'a', restarted: why },
+        { index: 0, name: 'a' },
+      ]);
+      expect(run.stage).toMatchObject({ index: 0, enteredAt: 2 });
+      // Generation 2 is a fresh first generation: the seed genome's shape, ids past every earlier one.
+      const first = EvolutionRun.create(SETTINGS).genomes;
+      const earlier = Math.max(...idsBefore);
+      for (const g of atGeneration2) {
+        expect(g.links.map((l) => l.innovation)).toEqual(first[0]!.links.map((l) => l.innovation));
+        expect(g.id).toBeGreaterThan(earlier);
+      }
+      await evolve(run, evaluatorFor(run, 0), { untilGeneration: 6 });
+      expect(run.history.map((r) => r.stage?.restarted ?? r.stage?.ended ?? null)).toEqual([
+        null,
+        why,
+        null,
+        why,
+        null,
+        why,
+      ]);
+      const resumed = restoreCheckpoint(checkpointAt3Restarting);
+      expect(resumed.stage).toMatchObject({ index: 0, enteredAt: 2 });
+      await evolve(resumed, evaluatorFor(resumed, 0), { untilGeneration: 6 });
+      expect(JSON.stringify(makeCheckpoint(resumed))).toBe(JSON.stringify(makeCheckpoint(run)));
+      // A champion that goes far enough keeps the population: no restart.
+      const keep = parseStagePlan([
+        { name: 'a', until: { maxGenerations: 9 }, restart: { afterGenerations: 1, unlessChampionDistance: -1000 } },
+        { name: 'b' },
+      ]);
+      const kept = EvolutionRun.create(SETTINGS).staged({ plan: keep, index: 0, enteredAt: 0 });
+      await evolve(kept, evaluatorFor(kept, 0), { untilGeneration: 2 });
+      expect(kept.history.map((r) => r.stage)).toEqual([
+        { index: 0, name: 'a' },
+        { index: 0, name: 'a' },
+      ]);
+      expect(() =>
+        parseStagePlan([
+          { name: 'a', until: { maxGenerations: 1 } },
+          { name: 'b', restart: { afterGenerations: 2, unlessChampionDistance: 1 } },
+        ]),
+      ).toThrow(/stages\[1\]\.restart: only the first stage may restart the search/);
+    },
+    SLOW,
+  );
 
   it('refuses a plan whose later stage does not apply, before any work', () => {
     const plan = parseStagePlan([

@@ -64,27 +64,46 @@ export class Population {
   /** A first generation: the seed genome copied populationSize times, weights drawn in the initial range. */
   static create(settings: NeatSettings, init: GenomeInit, rng: Rng): Population {
     const s = makeNeatSettings(settings);
-    const seed = createInitialGenome(init, s);
-    const [lowWeight, highWeight] = initialWeightRange(s);
-    const db = InnovationDb.forGenome(seed);
+    const db = InnovationDb.forGenome(createInitialGenome(init, s));
     const pop = new Population(s, { ...init }, rng, db, 0, [], [], s.compatThreshold, 0, 1, null, null);
-    const ctx = pop.mutationContext();
+    pop.drawFirstGeneration();
+    return pop;
+  }
+
+  /**
+   * Starts the search over: the generation awaiting evaluation becomes a fresh first generation,
+   * drawn as create draws one (from this population's generator, so a restart is as reproducible
+   * as the run). The generation count, genome and species ids, innovations and the best genome so
+   * far go on: a restart is a new search in the same run, not a new run.
+   */
+  restart(): void {
+    if (this.fitness) throw new Error('Population.restart: breed (epoch) the told generation first');
+    this._compatThreshold = this._settings.compatThreshold;
+    this.drawFirstGeneration();
+  }
+
+  private drawFirstGeneration(): void {
+    const s = this._settings;
+    const seed = createInitialGenome(this.init, s);
+    const [lowWeight, highWeight] = initialWeightRange(s);
+    const ctx = this.mutationContext();
+    const genomes: GenomeData[] = [];
     for (let i = 0; i < s.populationSize; i++) {
       for (let attempt = 0; ; attempt++) {
-        const g = cloneGenome(seed, pop.nextGenomeId);
-        for (const l of g.links) l.weight = rng.uniform(lowWeight, highWeight);
+        const g = cloneGenome(seed, this.nextGenomeId);
+        for (const l of g.links) l.weight = this.rng.uniform(lowWeight, highWeight);
         mutateActivationA(g, ctx);
         const clone =
-          !s.allowClones && pop._genomes.some((o) => compatibilityDistance(g, o, s) < s.minDeltaCompatEqualGenomes);
+          !s.allowClones && genomes.some((o) => compatibilityDistance(g, o, s) < s.minDeltaCompatEqualGenomes);
         if (!clone || attempt >= 1000) {
-          pop._genomes.push(g);
-          pop.nextGenomeId++;
+          genomes.push(g);
+          this.nextGenomeId++;
           break;
         }
       }
     }
-    pop._species = speciate(pop._genomes, [], pop._compatThreshold, s, () => pop.nextSpeciesId++);
-    return pop;
+    this._genomes = genomes;
+    this._species = speciate(genomes, [], this._compatThreshold, s, () => this.nextSpeciesId++);
   }
 
   get generation(): number {

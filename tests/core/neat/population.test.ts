@@ -196,6 +196,42 @@ describe('Population', () => {
     expect([resumed.settings.minInitialWeight, resumed.settings.maxInitialWeight]).toEqual([-0.5, 0.25]);
   });
 
+  it('restart draws a fresh first generation from its own generator; generation, ids and best-ever go on', () => {
+    const pop = run(3, 6);
+    const before = new Set(pop.genomes.map((g) => g.id));
+    const maxId = Math.max(...before);
+    const best = pop.bestEver;
+    expect(
+      pop.genomes.some((g) => g.neurons.length > Population.create(SMALL, INIT, new Rng(3)).genomes[0]!.neurons.length),
+    ).toBe(true);
+    pop.restart();
+    expect(pop.generation).toBe(6);
+    expect(pop.genomes).toHaveLength(40);
+    const fresh = Population.create(SMALL, INIT, new Rng(3)).genomes;
+    for (const g of pop.genomes) {
+      expect(checkGenome(g)).toEqual([]);
+      expect(g.id).toBeGreaterThan(maxId);
+      // The first generation's shape: the seed genome's neurons and links, new weights.
+      expect(g.neurons.map((n) => n.id)).toEqual(fresh[0]!.neurons.map((n) => n.id));
+      expect(g.links.map((l) => l.innovation)).toEqual(fresh[0]!.links.map((l) => l.innovation));
+    }
+    expect(pop.compatThreshold).toBe(SMALL.compatThreshold);
+    expect(pop.bestEver).toEqual(best);
+    const members = pop.species.flatMap((sp) => sp.members).sort((a, b) => a - b);
+    expect(members).toEqual(pop.genomes.map((g) => g.id).sort((a, b) => a - b));
+    // Reproducible: the same run restarted at the same point gives the same genomes, and a checkpoint resumes it.
+    const again = run(3, 6);
+    again.restart();
+    expect(again.genomes).toEqual(pop.genomes);
+    step(pop);
+    const resumed = Population.fromJSON(JSON.parse(JSON.stringify(again.toJSON())));
+    step(resumed);
+    expect(resumed.toJSON()).toEqual(pop.toJSON());
+    // Only between generations: a told generation is bred first.
+    pop.tell(fitnessMap(pop.genomes, toyFitness));
+    expect(() => pop.restart()).toThrow(/epoch/);
+  });
+
   it('stats report best, mean, median and species', () => {
     const pop = Population.create(SMALL, INIT, new Rng(9));
     expect(() => pop.stats()).toThrow(/not been told/);
