@@ -28,7 +28,7 @@ import { createEvolveControls, evolveFormDefaults, type EvolveButton } from './e
 import { createEvolveExports } from './evolve-exports';
 import { createPopulationWatch } from './population-watch';
 import { RunDriver } from './run-driver';
-import { walkerProgress } from './walker-progress';
+import { stageLabel, walkerProgress } from './walker-progress';
 
 export interface EvolveModeDeps {
   core: AppCore;
@@ -77,7 +77,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
   // A run until a walker: the latest check, the walker, and the run's wall time (pauses left out).
   let check: WalkerCheck | null = null;
   let walker: WalkerCheck | null = null;
-  let stageLabel: string | null = null;
+  let stage: string | null = null;
   let elapsedBefore = 0;
   let runningSince: number | null = null;
   let lastGenerationAt: number | null = null;
@@ -130,7 +130,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
         cap: req.generations,
         elapsedSeconds: elapsed(),
         recentGenerationSeconds: generationSeconds,
-        stage: stageLabel,
+        stage,
       }),
     );
   };
@@ -148,8 +148,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
     if (lastGenerationAt !== null)
       generationSeconds = [...generationSeconds.slice(-9), (now - lastGenerationAt) / 1000];
     lastGenerationAt = now;
-    const st = e.checkpoint.stages;
-    stageLabel = st ? `stage ${st.index + 1}/${st.plan.length} ${st.plan[st.index]!.name}` : null;
+    stage = stageLabel(e.checkpoint.stages, e.history);
     plots.update(history);
     // The replay shows this generation's best, on the very episodes that scored it.
     const subject = replaySubject(e);
@@ -214,7 +213,7 @@ export function createEvolveMode(parent: HTMLElement, deps: EvolveModeDeps): Evo
     population.clear();
     shownChampion = shownGeneration = -1;
     check = walker = null;
-    stageLabel = null;
+    stage = null;
     elapsedBefore = 0;
     runningSince = lastGenerationAt = null;
     generationSeconds = [];

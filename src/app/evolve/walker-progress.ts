@@ -3,6 +3,8 @@
  * in Node): the bar, the latest champion's 15-s and 60-s distances beside it, the stage, the time
  * so far and a rough estimate of what is left.
  */
+import type { GenerationRecord } from '../../evolution/evolution-run';
+import type { StageState } from '../../evolution/stages';
 import { WALKER_BAR } from '../../evolution/walker-bar';
 import type { WalkerCheck } from '../../evolution/walker-goal';
 
@@ -40,6 +42,20 @@ export function formatMinutes(seconds: number): string {
   const s = Math.max(0, Math.round(seconds));
   const m = Math.floor(s / 60);
   return m >= 60 ? `${Math.floor(m / 60)} h ${m % 60} min` : m > 0 ? `${m} min ${s % 60} s` : `${s} s`;
+}
+
+/**
+ * 'stage 1/2 walk-30' for a staged run (null otherwise), with how often its search started over
+ * by the stage's restart rule, so that a watcher knows why the champions got worse.
+ */
+export function stageLabel(stages: StageState | undefined, history: readonly GenerationRecord[]): string | null {
+  if (!stages) return null;
+  const label = `stage ${stages.index + 1}/${stages.plan.length} ${stages.plan[stages.index]!.name}`;
+  const restarts = history.filter((r) => r.stage?.restarted);
+  if (restarts.length === 0) return label;
+  const last = restarts[restarts.length - 1]!;
+  const times = restarts.length === 1 ? 'once' : `${restarts.length} times`;
+  return `${label} (search started over ${times}, last after generation ${last.generation}: ${last.stage!.restarted})`;
 }
 
 export function walkerProgress(p: WalkerProgressInput): WalkerProgress {

@@ -1,7 +1,14 @@
 // The evolve view's walk-bar read-out (src/app/evolve/walker-progress.ts) on constructed checks.
 import { describe, expect, it } from 'vitest';
-import { REFERENCE_GENERATIONS, formatMinutes, walkerProgress } from '../../../src/app/evolve/walker-progress';
+import {
+  REFERENCE_GENERATIONS,
+  formatMinutes,
+  stageLabel,
+  walkerProgress,
+} from '../../../src/app/evolve/walker-progress';
 import { judgeWalker } from '../../../src/evolution/walker-bar';
+import type { GenerationRecord } from '../../../src/evolution/evolution-run';
+import { parseStagePlan } from '../../../src/evolution/stages';
 import type { WalkerCheck } from '../../../src/evolution/walker-goal';
 
 const checkOf = (generation: number, d15: number | null, d60: number, sideways: number, seconds = 60): WalkerCheck => ({
@@ -64,5 +71,27 @@ describe('walkerProgress', () => {
     expect(p.passed).toBe(true);
     expect(p.lines[1]).toBe('Champion of generation 40: 15 s: 9.00 ✓ · 60 s: 40.00 ✓ · sideways 2.00');
     expect(p.lines[2]).toBe("A walker! Generation 40's champion passes the bar, after 41 generations and 30 min 0 s.");
+  });
+});
+
+describe('stageLabel', () => {
+  const plan = parseStagePlan([
+    { name: 'walk-30', until: { championDistance: 20 }, restart: { afterGenerations: 2, unlessChampionDistance: 10 } },
+    { name: 'robust-30' },
+  ]);
+  const record = (generation: number, restarted?: string) =>
+    ({ generation, stage: { index: 0, name: 'walk-30', ...(restarted ? { restarted } : {}) } }) as GenerationRecord;
+
+  it('names the stage of a staged run, and nothing for an unstaged one', () => {
+    expect(stageLabel(undefined, [record(0)])).toBeNull();
+    expect(stageLabel({ plan, index: 1, enteredAt: 4 }, [record(0), record(1)])).toBe('stage 2/2 robust-30');
+  });
+
+  it('says how often the search started over, and why the last time', () => {
+    const why = 'no champion went 10 in 2 generations';
+    const once = stageLabel({ plan, index: 0, enteredAt: 2 }, [record(0), record(1, why), record(2)]);
+    expect(once).toBe(`stage 1/2 walk-30 (search started over once, last after generation 1: ${why})`);
+    const twice = stageLabel({ plan, index: 0, enteredAt: 4 }, [record(0), record(1, why), record(2), record(3, why)]);
+    expect(twice).toContain('started over 2 times, last after generation 3');
   });
 });
