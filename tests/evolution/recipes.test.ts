@@ -49,6 +49,9 @@ describe('recipes', () => {
   it("walk 'ours': 2 stages, each applying to the one before (as the run checks before it starts)", () => {
     const plan = recipeStages('walk', 'ours')!;
     expect(plan.map((s) => s.name)).toEqual(['walk-30', 'robust-30']);
+    // A seed with no champion at 10 units in 8 generations starts over (bench seeds 2 and 4 did;
+    // seeds 1 and 3 had one by generation 0 and 5): docs/benchmarks.md, "Levers, session 12".
+    expect(plan[0]!.restart).toEqual({ afterGenerations: 8, unlessChampionDistance: 10 });
     const settings = defaultRunSettings('walk', recipeOverrides('walk', 'ours'));
     expect(settings.neat.populationSize).toBe(60);
     expect(settings.evaluation.leadIn).not.toBeNull();
