@@ -131,6 +131,9 @@ export interface StageEvidence {
   bestSummary: { distance_z: number } | null;
 }
 
+/** The generation champion's scored distance along +z, as the rules read it (−∞ without a summary). */
+const championDistance = (r: StageEvidence): number => r.bestSummary?.distance_z ?? -Infinity;
+
 /**
  * Whether `rule` ends the stage after the last of `records` (the stage's generations so far, in
  * order): the reason, for the log, or null to stay.
@@ -144,7 +147,7 @@ export function stageEnds(rule: StageRule, records: readonly StageEvidence[]): s
   const hold = rule.holdFor ?? 1;
   if (n < hold) return null;
   const holds = (r: StageEvidence): boolean =>
-    (rule.championDistance === undefined || (r.bestSummary?.distance_z ?? -Infinity) >= rule.championDistance) &&
+    (rule.championDistance === undefined || championDistance(r) >= rule.championDistance) &&
     (rule.bestFitness === undefined || r.best >= rule.bestFitness);
   if (!records.slice(n - hold).every(holds)) return null;
   const what = [
@@ -162,7 +165,7 @@ export function stageEnds(rule: StageRule, records: readonly StageEvidence[]): s
  */
 export function restartDue(rule: RestartRule, records: readonly StageEvidence[]): string | null {
   if (records.length < rule.afterGenerations) return null;
-  if (records.some((r) => (r.bestSummary?.distance_z ?? -Infinity) >= rule.unlessChampionDistance)) return null;
+  if (records.some((r) => championDistance(r) >= rule.unlessChampionDistance)) return null;
   return `no champion went ${rule.unlessChampionDistance} in ${records.length} generations`;
 }
 
