@@ -39,8 +39,8 @@ export const steerSettingsSchema = z.strictObject({
     .optional(),
   /** How fast the command turns, degrees per second (the drive keys' rate). */
   turnRateDegrees: z.number().positive().max(720).default(60),
-  /** Which way the turns go. */
-  directions: z.enum(['both', 'left', 'right']).default('both'),
+  /** Which way the turns go; 'alternate': the first side drawn, then left and right by turns. */
+  directions: z.enum(['both', 'left', 'right', 'alternate']).default('both'),
   /** k in along − k·sideways. */
   lateralWeight: z.number().nonnegative().default(1),
   /** Length of the measuring windows, seconds. */
@@ -48,9 +48,15 @@ export const steerSettingsSchema = z.strictObject({
   /**
    * 'walk' (absent): walk along the command. 'spin': turn on the spot with it — each window scores
    * the turn made towards the command's own turn in that window (no more than it turned), less
-   * lateralWeight × the distance the sternum moved.
+   * lateralWeight × the distance the sternum moved. 'arc': walk while turning with it — each
+   * window scores the ground covered along the body's own heading (less lateralWeight × what went
+   * sideways of it) × (arcStraightCredit + (1 − arcStraightCredit) × the fraction of the command's
+   * turn in that window that the body made), so a walker that keeps straight on scores only the
+   * credit, however the command runs (see ArcProgress).
    */
-  mode: z.enum(['walk', 'spin']).optional(),
+  mode: z.enum(['walk', 'spin', 'arc']).optional(),
+  /** 'arc': the share of a window's ground that counts without any turn (absent: 0.25). */
+  arcStraightCredit: z.number().min(0).max(1).optional(),
   /**
    * Keep the command within this many degrees of the turn the body has made (as the drive keys'
    * HeadingCommander does), so a body that lags is asked for "as fast as you can" instead of a
@@ -73,8 +79,13 @@ export class SteerSchedule {
   constructor(settings: SteerSettings, seed: number, seconds: number) {
     const rng = new Rng(mixSeed(seed, STEER_STREAM));
     const rate = settings.turnRateDegrees * DEG;
-    const leftward = (): boolean =>
-      settings.directions === 'left' || (settings.directions === 'both' && rng.chance(0.5));
+    let side: boolean | null = null;
+    const leftward = (): boolean => {
+      if (settings.directions !== 'alternate')
+        return settings.directions === 'left' || (settings.directions === 'both' && rng.chance(0.5));
+      side = side === null ? rng.chance(0.5) : !side;
+      return side;
+    };
     let h = 0;
     if (settings.offsetDegrees) {
       const size = rng.uniform(settings.offsetDegrees[0], settings.offsetDegrees[1]) * DEG;
@@ -132,7 +143,9 @@ export interface SteerMeasure {
 
 /** A measure for the settings' mode. */
 export function steerMeasure(settings: SteerSettings, schedule: SteerSchedule): SteerMeasure {
-  return settings.mode === 'spin' ? new SpinProgress(settings, schedule) : new SteerProgress(settings, schedule);
+  if (settings.mode === 'spin') return new SpinProgress(settings, schedule);
+  if (settings.mode === 'arc') return new ArcProgress(settings, schedule);
+  return new SteerProgress(settings, schedule);
 }
 
 /**
@@ -284,5 +297,74 @@ export class SpinProgress extends WindowedMeasure {
 
   parts(): Record<string, number> {
     return { turned: this.turned, moved: this.moved };
+  }
+}
+
+/**
+ * Walking a curve, window by window. A window's ground counts along the body's mean heading in it
+ * (the heading at its start plus half the turn made in it) less lateralWeight × what went sideways
+ * of that, times c + (1 − c) × min(max(made / asked, 0), 1): `asked` the command's turn in the
+ * window (from the schedule, not the lead-limited command), `made` the body's turn the same way,
+ * c = arcStraightCredit; a window whose command holds counts whole. Unlike 'walk', a walker that
+ * keeps straight on earns only c of its ground however far the command has run ahead, so the
+ * selection pressure towards turning does not fade with the lead (docs/steering.md). Windows of
+ * about one gait period keep a gait's wobble from counting as a turn.
+ */
+export class ArcProgress extends WindowedMeasure {
+  /** Total ground along the heading, less sideways, before the turn factor (for logs). */
+  ground = 0;
+  /** Total score. */
+  score = 0;
+  private lastHeading = 0;
+  private windowHeading = 0;
+  private windowTurn = 0;
+
+  protected restart(baseHeading: number): void {
+    this.ground = 0;
+    this.score = 0;
+    this.lastHeading = this.windowHeading = baseHeading;
+    this.windowTurn = 0;
+  }
+
+  protected override observe(heading: number): void {
+    this.windowTurn += wrapAngle(heading - this.lastHeading);
+    this.lastHeading = heading;
+  }
+
+  protected closeWindow(): void {
+    this.ground += this.windowGround();
+    this.score += this.windowScore();
+    this.windowTurn = 0;
+    this.windowHeading = this.lastHeading;
+  }
+
+  /** max(along − k·sideways, 0) of the open window, along its mean heading. */
+  private windowGround(): number {
+    const h = this.windowHeading + 0.5 * this.windowTurn;
+    const fx = detSin(h);
+    const fz = detCos(h);
+    const dx = this.lastX - this.startX;
+    const dz = this.lastZ - this.startZ;
+    const along = dx * fx + dz * fz;
+    const sideways = Math.abs(dx * fz - dz * fx);
+    return Math.max(along - this.settings.lateralWeight * sideways, 0);
+  }
+
+  private windowScore(): number {
+    const ground = this.windowGround();
+    if (ground === 0) return 0;
+    const asked = this.schedule.at(this.lastTime) - this.schedule.at(this.windowStart);
+    if (asked === 0) return ground;
+    const follow = Math.min(Math.max((Math.sign(asked) * this.windowTurn) / Math.abs(asked), 0), 1);
+    const credit = this.settings.arcStraightCredit ?? 0.25;
+    return ground * (credit + (1 - credit) * follow);
+  }
+
+  distance(): number {
+    return this.score + this.windowScore();
+  }
+
+  parts(): Record<string, number> {
+    return { ground: this.ground, arc: this.score };
   }
 }

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { SpinProgress, SteerProgress, SteerSchedule, steerSettingsSchema } from '../../../src/sim/tasks/steering';
+import {
+  ArcProgress,
+  SpinProgress,
+  SteerProgress,
+  SteerSchedule,
+  steerSettingsSchema,
+} from '../../../src/sim/tasks/steering';
 import type { TaskStepInfo } from '../../../src/sim/tasks/task';
 import { WalkTask, walkSettingsSchema } from '../../../src/sim/tasks/walk';
 import { FakeSpider } from './fake-spider';
@@ -51,6 +57,26 @@ describe('SteerSchedule', () => {
     expect(plain.at(0)).toBe(0);
     expect(plain.at(4)).toBeCloseTo(90 * DEG, 12);
     expect(() => settings({ offsetDegrees: [30, 10] })).toThrow(/min ≤ max/);
+  });
+
+  it("directions 'alternate': the first side from the seed, then left and right by turns", () => {
+    const s = settings({
+      straightSeconds: [1, 1],
+      turnDegrees: [90, 90],
+      turnRateDegrees: 90,
+      directions: 'alternate',
+    });
+    const sides = (seed: number) => {
+      const a = new SteerSchedule(s, seed, 12);
+      return [2, 4, 6, 8].map((t) => Math.sign(a.at(t) - a.at(t - 1)));
+    };
+    for (const seed of [1, 2, 3, 4, 5, 6]) {
+      const d = sides(seed);
+      expect(d[0]).not.toBe(0);
+      expect(d).toEqual([d[0], -d[0]!, d[0], -d[0]!]);
+    }
+    const firsts = new Set(Array.from({ length: 20 }, (_, seed) => sides(seed)[0]));
+    expect(firsts).toEqual(new Set([1, -1]));
   });
 
   it('rejects a reversed range and unknown keys', () => {
@@ -179,6 +205,62 @@ describe('SpinProgress', () => {
     for (let k = 1; k <= 40; k++) p.record(k * 0.05, 0, 0, -k * 2 * DEG);
     expect(p.turned).toBe(0);
     expect(p.distance()).toBe(0);
+  });
+});
+
+describe('ArcProgress', () => {
+  // the command turns left at 45°/s from 0 for 720°; one-second windows
+  const arc = settings({
+    mode: 'arc',
+    straightSeconds: [0, 0],
+    turnDegrees: [720, 720],
+    turnRateDegrees: 45,
+    directions: 'left',
+    lateralWeight: 0.5,
+    windowSeconds: 1,
+  });
+  /** A body moving at `speed` along its heading, which turns at `rate` (rad/s), for 4 s. */
+  const drive = (rate: number, speed: number, credit?: number) => {
+    const s = credit === undefined ? arc : { ...arc, arcStraightCredit: credit };
+    const p = new ArcProgress(s, new SteerSchedule(s, 1, 4));
+    p.begin(0, 0, 0);
+    let x = 0;
+    let z = 0;
+    let h = 0;
+    const dt = 0.05;
+    for (let k = 1; k <= 80; k++) {
+      h += rate * dt;
+      x += speed * dt * Math.sin(h - (rate * dt) / 2);
+      z += speed * dt * Math.cos(h - (rate * dt) / 2);
+      p.record(k * dt, x, z, h);
+    }
+    return p;
+  };
+
+  it('scores the ground along the heading, whole for a body that turns as asked or faster', () => {
+    const follower = drive(45 * DEG, 1);
+    expect(follower.ground).toBeGreaterThan(3.85); // four 1-s chords of a 45° arc: 4 × 0.974
+    expect(follower.score).toBeCloseTo(follower.ground, 12);
+    expect(drive(90 * DEG, 1).score).toBeCloseTo(drive(90 * DEG, 1).ground, 12);
+  });
+
+  it('pays a straight walker only the straight credit, and a half-rate turner half the rest', () => {
+    expect(drive(0, 1).score).toBeCloseTo(0.25 * 4, 9);
+    expect(drive(0, 1, 0).score).toBe(0);
+    expect(drive(22.5 * DEG, 1).score).toBeCloseTo((0.25 + 0.75 * 0.5) * drive(22.5 * DEG, 1).ground, 9);
+    // the wrong way round: the credit only
+    const wrong = drive(-45 * DEG, 1);
+    expect(wrong.score).toBeCloseTo(0.25 * wrong.ground, 9);
+  });
+
+  it('gives nothing for turning on the spot or going backwards, and counts the open window', () => {
+    expect(drive(45 * DEG, 0).distance()).toBe(0);
+    expect(drive(45 * DEG, -1).distance()).toBe(0);
+    const p = new ArcProgress(arc, new SteerSchedule(arc, 1, 4));
+    p.begin(0, 0, 0);
+    p.record(0.5, 0, 0.5, 22.5 * DEG);
+    expect(p.score).toBe(0);
+    expect(p.distance()).toBeCloseTo(0.5 * Math.cos(11.25 * DEG) - 0.25 * Math.sin(11.25 * DEG), 9);
   });
 });
 
