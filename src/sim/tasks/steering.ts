@@ -148,8 +148,11 @@ export function steerMeasure(settings: SteerSettings, schedule: SteerSchedule): 
   return new SteerProgress(settings, schedule);
 }
 
+/** WindowedMeasure.project's result (module scratch: the measures run one step at a time). */
+const _split = { along: 0, sideways: 0 };
+
 /**
- * The window bookkeeping both measures share: where the open window began, and the latest sample.
+ * The window bookkeeping the measures share: where the open window began, and the latest sample.
  * A window closes on the first sample at least `windowSeconds` after it began.
  */
 abstract class WindowedMeasure implements SteerMeasure {
@@ -183,6 +186,19 @@ abstract class WindowedMeasure implements SteerMeasure {
     this.windowStart = time;
     this.startX = x;
     this.startZ = z;
+  }
+
+  /**
+   * Splits the open window's displacement into along the heading h and sideways of it (into
+   * _split); forward for a yaw h is (sin h, cos h) in (x, z), as the yaw sensor defines it.
+   */
+  protected project(h: number): void {
+    const fx = detSin(h);
+    const fz = detCos(h);
+    const dx = this.lastX - this.startX;
+    const dz = this.lastZ - this.startZ;
+    _split.along = dx * fx + dz * fz;
+    _split.sideways = Math.abs(dx * fz - dz * fx);
   }
 
   /** Totals back to zero at the start of the scored phase. */
@@ -227,13 +243,9 @@ export class SteerProgress extends WindowedMeasure {
       this.windowSideways = 0;
       return;
     }
-    const h = this.baseHeading + this.schedule.at(0.5 * (this.windowStart + this.lastTime));
-    const fx = detSin(h);
-    const fz = detCos(h);
-    const dx = this.lastX - this.startX;
-    const dz = this.lastZ - this.startZ;
-    this.windowAlong = dx * fx + dz * fz;
-    this.windowSideways = Math.abs(dx * fz - dz * fx);
+    this.project(this.baseHeading + this.schedule.at(0.5 * (this.windowStart + this.lastTime)));
+    this.windowAlong = _split.along;
+    this.windowSideways = _split.sideways;
   }
 
   /** max(along − k·sideways, 0), the open window included. */
@@ -340,14 +352,8 @@ export class ArcProgress extends WindowedMeasure {
 
   /** max(along − k·sideways, 0) of the open window, along its mean heading. */
   private windowGround(): number {
-    const h = this.windowHeading + 0.5 * this.windowTurn;
-    const fx = detSin(h);
-    const fz = detCos(h);
-    const dx = this.lastX - this.startX;
-    const dz = this.lastZ - this.startZ;
-    const along = dx * fx + dz * fz;
-    const sideways = Math.abs(dx * fz - dz * fx);
-    return Math.max(along - this.settings.lateralWeight * sideways, 0);
+    this.project(this.windowHeading + 0.5 * this.windowTurn);
+    return Math.max(_split.along - this.settings.lateralWeight * _split.sideways, 0);
   }
 
   private windowScore(): number {
