@@ -21,6 +21,12 @@
  * normalised attitude a 36° heading error is an input of 0.2, which a painted weight pattern
  * hardly tells from the pitch and roll beside it.
  *
+ * turnInputGain adds the turn inputs (TURN_SLOTS): u·sin ωt and u·cos ωt, u the clamped, gained
+ * heading error. A reactive network adds what its inputs give, so a heading error reaches the
+ * joints as an offset; the turn inputs make it a change of the gait's own rhythm instead — more
+ * stride on one side, less on the other, as a wheeled robot steers — which the CPPN can paint
+ * with a weight that changes sign with the leg's side.
+ *
  * inputLayout 'bilateral' rewrites the misc row into mirrored pairs (core/layout/bilateral-misc.ts)
  * for a network decoded on a bilateral substrate: together they make the controller left-right
  * symmetric (core/hyperneat/bilateral.ts).
@@ -35,7 +41,7 @@ import type { NetworkDecoder } from '../core/hyperneat/network-decoder';
 import type { SupgLayer } from '../core/hyperneat/supg-layer';
 import type { Substrate } from '../core/hyperneat/substrate';
 import { toBilateralMisc } from '../core/layout/bilateral-misc';
-import { MISC_SLOTS, SLOT_COUNT } from '../core/layout/body-grid';
+import { MISC_SLOTS, SLOT_COUNT, TURN_SLOTS } from '../core/layout/body-grid';
 import type { GenomeData } from '../core/neat/genome-types';
 import type { NetworkData } from '../core/network/network-data';
 import { RecurrentNetwork } from '../core/network/recurrent-network';
@@ -53,6 +59,8 @@ export class NetworkController implements Controller {
   private readonly prepared: Float64Array | null;
   private readonly bilateral: boolean;
   private readonly yawGain: number;
+  /** turnInputGain, or 0 without turn inputs. */
+  private readonly turnGain: number;
   /** The yaw input at the last takeover; NaN until the first act after a reset. */
   private yawAtTakeover = Number.NaN;
 
@@ -79,9 +87,10 @@ export class NetworkController implements Controller {
       this.origin = null;
     }
     this.yawGain = this.settings.yawGain ?? 1;
+    this.turnGain = this.settings.turnInputGain ?? 0;
     this.bilateral = this.settings.inputLayout === 'bilateral';
     this.prepared =
-      this.settings.heading === 'takeover' || this.yawGain !== 1 || this.bilateral
+      this.settings.heading === 'takeover' || this.yawGain !== 1 || this.bilateral || this.turnGain > 0
         ? new Float64Array(SLOT_COUNT)
         : null;
     const { inputCount, outputCount } = this.network;
@@ -111,7 +120,7 @@ export class NetworkController implements Controller {
 
   /**
    * The inputs with the yaw measured from the takeover heading (wrapped to (−1, 1]) and scaled by
-   * yawGain, then with inputLayout 'bilateral' the misc row in mirrored pairs.
+   * yawGain, the turn inputs from it, then with inputLayout 'bilateral' the misc row in mirrored pairs.
    */
   private networkInputs(inputs: Float64Array, out: Float64Array): Float64Array {
     let d = inputs[MISC_SLOTS.yaw]!;
@@ -121,11 +130,17 @@ export class NetworkController implements Controller {
       if (d > 1) d -= 2;
       else if (d <= -1) d += 2;
     }
+    out.set(inputs);
+    if (this.turnGain > 0) {
+      const g = d * this.turnGain;
+      const u = g > 1 ? 1 : g < -1 ? -1 : g;
+      out[TURN_SLOTS.sin] = u * inputs[MISC_SLOTS.sin2t]!;
+      out[TURN_SLOTS.cos] = u * inputs[MISC_SLOTS.cos2t]!;
+    }
     if (this.yawGain !== 1) {
       const v = d * this.yawGain;
       d = v > 1 ? 1 : v < -1 ? -1 : v;
     }
-    out.set(inputs);
     out[MISC_SLOTS.yaw] = d;
     if (this.bilateral) toBilateralMisc(out);
     return out;

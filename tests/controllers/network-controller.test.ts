@@ -141,4 +141,34 @@ describe('NetworkController heading', () => {
     expect(() => parseNetworkControllerSettings({ yawGain: 0 })).toThrow(/yawGain/);
     expect(() => parseNetworkControllerSettings({ yawGain: -1 })).toThrow(/yawGain/);
   });
+
+  it('turnInputGain writes the gained heading error times the clock into the turn slots, before yawGain', () => {
+    const world = new NetworkController(data, { activationsPerStep: 8 });
+    const turning = new NetworkController(data, { activationsPerStep: 8, heading: 'takeover', turnInputGain: 4 });
+    const SIN = 3; // MISC_SLOTS.sin2t
+    const COS = 7; // MISC_SLOTS.cos2t
+    const expectedAt = (k: number, error: number) => {
+      const v = withYaw(k, error);
+      const u = Math.max(-1, Math.min(1, 4 * error));
+      v[4] = u * v[SIN]!; // TURN_SLOTS.sin
+      v[5] = u * v[COS]!; // TURN_SLOTS.cos
+      const out = new Float64Array(56);
+      world.act(v, 0, out);
+      return Array.from(out);
+    };
+    // errors 0, 0.1 and 0.5 (clamped to 1) from the takeover heading 0.2
+    const got = run(turning, [0.2, 0.3, 0.7]);
+    world.reset();
+    expect(got).toEqual([expectedAt(0, 0), expectedAt(1, 0.1), expectedAt(2, 0.5)]);
+    // on course the turn slots hold 0 (as the sensors leave them): the plain network's walk
+    turning.reset();
+    world.reset();
+    const onCourse = run(turning, [0.4, 0.4]);
+    world.reset();
+    expect(onCourse).toEqual([expectedAt(0, 0), expectedAt(1, 0)]);
+    expect(() => parseNetworkControllerSettings({ turnInputGain: 0 })).toThrow(/turnInputGain/);
+    expect(() => parseNetworkControllerSettings({ turnInputGain: 2, inputLayout: 'bilateral' })).toThrow(
+      /turnInputGain needs the thesis input layout/,
+    );
+  });
 });

@@ -96,6 +96,7 @@ export async function run(argv: string[]): Promise<number> {
       : new SubstrateDecoder(substrate).decodeCppn(linkCppn);
     // On the body grid: what each input can change within one control step (the joints' outputs).
     const activations = loaded.kind === 'genome-file' ? loaded.file.controller.activationsPerStep : 8;
+    const turnInputs = loaded.kind === 'genome-file' && loaded.file.controller.turnInputGain !== undefined;
     const bodyGrid = isBodyGridLayer(substrate.inputs) && isBodyGridLayer(substrate.outputs);
     const reach = bodyGrid ? { activations, outputs: JOINT_OUTPUTS.map((slot) => SLOT_COUNT + slot) } : undefined;
     const report = {
@@ -125,7 +126,7 @@ export async function run(argv: string[]): Promise<number> {
             .map(([k, v]) => `  ${k.padEnd(14)} ${v}`)
             .join('\n') +
           '\n' +
-          inputsLine(report, activations, substrate.symmetry === 'bilateral'),
+          inputsLine(report, activations, substrate.symmetry === 'bilateral', turnInputs),
       );
     }
     return 0;
@@ -145,12 +146,16 @@ function inputsLine(
   report: Pick<NetworkStats, 'links_from_input' | 'outputs_reached_from_input'>,
   activations: number,
   bilateral: boolean,
+  turnInputs: boolean,
 ): string {
   const fromInput = report.links_from_input;
   const reached = report.outputs_reached_from_input;
   const read = fromInput.filter((n) => n > 0).length;
   if (!reached) return `inputs read: ${read} of ${fromInput.length}\n`;
-  const misc = Array.from({ length: LEG_COUNT }, (_, slot) => [miscInputName(slot, bilateral), slot] as const);
+  const misc = Array.from(
+    { length: LEG_COUNT },
+    (_, slot) => [miscInputName(slot, bilateral, turnInputs), slot] as const,
+  );
   const named = misc
     .filter(([name]) => name !== undefined)
     .map(([name, slot]) => `${name} ${fromInput[slot]} (${reached[slot]})`)

@@ -120,6 +120,7 @@ function canonical(f: GenomeFile): Record<string, unknown> {
       ...(f.controller.inputLayout !== undefined && f.controller.inputLayout !== 'thesis'
         ? { inputLayout: f.controller.inputLayout }
         : {}),
+      ...(f.controller.turnInputGain !== undefined ? { turnInputGain: f.controller.turnInputGain } : {}),
     },
   };
   if (f.sensors !== undefined) {

@@ -6,7 +6,9 @@
  * range; 'rest-pose' (ours), the rest pose. heading says what the yaw input is measured from:
  * 'world' (the thesis), the spawn heading; 'takeover' (ours), the heading when the controller was
  * last reset. The controller's file says why. yawGain (ours) scales the yaw input, clamped to
- * [−1, 1], so that a small heading error is not a small input among 55 others.
+ * [−1, 1], so that a small heading error is not a small input among 55 others. turnInputGain
+ * (ours) adds the turn inputs: the heading error times the clock (core/layout/body-grid.ts
+ * TURN_SLOTS), a signal that scales the gait's own rhythm on one side against the other.
  */
 import { z } from 'zod';
 import { formatIssues } from '../validation/issues';
@@ -31,6 +33,12 @@ export interface NetworkControllerSettings {
    * for a network on a bilateral substrate; 'thesis' when absent (the sensors' own layout).
    */
   inputLayout?: InputLayout;
+  /**
+   * Turn inputs (ours; absent: none, the slots stay 0): misc slots TURN_SLOTS.sin / .cos carry
+   * u·sin ωt and u·cos ωt, u = clamp(turnInputGain × the heading error / π, −1, 1), the error as
+   * the yaw input has it after the heading reference, before yawGain. With the thesis layout only.
+   */
+  turnInputGain?: number;
 }
 
 export const DEFAULT_NETWORK_CONTROLLER_SETTINGS: Readonly<NetworkControllerSettings> = Object.freeze({
@@ -52,8 +60,13 @@ export const networkControllerSettingsSchema = z
     heading: z.enum(['world', 'takeover']).optional(),
     yawGain: z.number().positive().max(100).optional(),
     inputLayout: z.enum(['thesis', 'bilateral']).optional(),
+    turnInputGain: z.number().positive().max(100).optional(),
   })
-  .strict();
+  .strict()
+  .refine((s) => s.turnInputGain === undefined || s.inputLayout !== 'bilateral', {
+    message: 'turnInputGain needs the thesis input layout (the bilateral misc row has no free slot)',
+    path: ['turnInputGain'],
+  });
 
 /** Validates settings (missing keys take the defaults); lists every problem by key. */
 export function parseNetworkControllerSettings(raw: unknown): NetworkControllerSettings {

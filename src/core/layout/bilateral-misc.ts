@@ -15,7 +15,7 @@
  * alternating gait of a walking spider, and straight, with a yaw input that reaches the two sides
  * with opposite signs to steer by.
  */
-import { LEG_COUNT, MISC_SLOTS } from './body-grid';
+import { LEG_COUNT, MISC_SLOTS, TURN_SLOTS } from './body-grid';
 
 /** Names of the bilateral misc row's eight columns, in column order. */
 export const BILATERAL_MISC_NAMES = ['pitch+roll', 'yaw', 'sin', 'cos', 'pitch−roll', '−yaw', '−sin', '−cos'] as const;
@@ -25,9 +25,19 @@ const THESIS_MISC_NAMES: readonly (string | undefined)[] = Array.from(
   (_, slot) => Object.entries(MISC_SLOTS).find(([, at]) => at === slot)?.[0],
 );
 
-/** The body signal a misc-row input slot holds, in either layout (undefined: an unused slot). */
-export function miscInputName(slot: number, bilateral: boolean): string | undefined {
-  return (bilateral ? BILATERAL_MISC_NAMES : THESIS_MISC_NAMES)[slot];
+const TURN_NAMES: readonly (string | undefined)[] = Array.from(
+  { length: LEG_COUNT },
+  (_, slot) => Object.entries(TURN_SLOTS).find(([, at]) => at === slot)?.[0],
+);
+
+/**
+ * The body signal a misc-row input slot holds, in either layout (undefined: an unused slot);
+ * `turnInputs`: the controller fills the turn slots (turnInputGain).
+ */
+export function miscInputName(slot: number, bilateral: boolean, turnInputs = false): string | undefined {
+  if (bilateral) return BILATERAL_MISC_NAMES[slot];
+  const turn = turnInputs ? TURN_NAMES[slot] : undefined;
+  return turn !== undefined ? `turn·${turn}` : THESIS_MISC_NAMES[slot];
 }
 
 /**

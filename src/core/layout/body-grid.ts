@@ -42,6 +42,12 @@ export const LAYER_Z = { input: -1, hidden: 0, output: 1 } as const;
 /** Misc row: which column holds which body signal (the thesis program used slots 0, 1, 2, 3, 7). */
 export const MISC_SLOTS = { pitch: 0, roll: 1, yaw: 2, sin2t: 3, cos2t: 7 } as const;
 
+/**
+ * Misc slots the sensors leave 0 and a controller with turnInputGain fills (thesis layout): the
+ * heading error times the clock (core/hyperneat/controller-settings.ts).
+ */
+export const TURN_SLOTS = { sin: 4, cos: 5 } as const;
+
 export function rowIndex(name: RowName): number {
   const idx = ROWS.findIndex((r) => r.name === name);
   if (idx < 0) throw new Error(`unknown body-grid row '${name}'`);
