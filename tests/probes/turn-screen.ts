@@ -6,7 +6,11 @@
  * A way to pick candidates for the course and robustness runs, not a measurement of its own.
  *
  *   npx tsx tests/probes/turn-screen.ts CHECKPOINT|FILE… [--seeds S (2)] [--limit T (6)] [--top K (10)] [--save DIR]
+ *     [--role turn-left|walk (turn-left)]
  *
+ * --role walk screens each genome as the walker that turns by the heading command (a steer
+ * controller) instead. Each line also gives the least turn made towards the key (degrees), which
+ * ranks genomes that turn but not yet to 90° within the limit.
  * --save DIR writes the top K as genome files (DIR/turn-<id>.json) for `experiment course|turn|robustness`.
  */
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -25,6 +29,7 @@ const { values, positionals } = parseArgs({
     limit: { type: 'string', default: '6' },
     top: { type: 'string', default: '10' },
     save: { type: 'string' },
+    role: { type: 'string', default: 'turn-left' },
   },
 });
 
@@ -56,9 +61,11 @@ function candidates(paths: readonly string[]): { label: string; text: string }[]
 const seeds = Number(values.seeds);
 const limit = Number(values.limit);
 const set = { stand: bundled('stand'), walk: bundled('walk') };
+if (values.role !== 'turn-left' && values.role !== 'walk') throw new Error('--role: turn-left or walk');
 const rows = candidates(positionals).map(({ label, text }) => {
   const spec = genomeFileSpec(label, parseGenomeFile(text, label));
-  const r = runWalkingTurnExperiment({ ...set, 'turn-left': spec }, ['left', 'right'], seeds, 1, {
+  const controllers = values.role === 'walk' ? { ...set, walk: spec } : { ...set, 'turn-left': spec };
+  const r = runWalkingTurnExperiment(controllers, ['left', 'right'], seeds, 1, {
     limitSeconds: limit,
   });
   const t = r.totals;
@@ -69,12 +76,13 @@ const rows = candidates(positionals).map(({ label, text }) => {
     turned: t.turned,
     runs: t.runs,
     slowest,
+    least: Math.min(...r.runs.map((x) => x.turnedDegrees)),
     kept: t.minRelativeSpeed ?? 0,
     falls: t.falls,
     interlocks: t.interlocks,
   };
   process.stderr.write(
-    `${label}: ${row.turned}/${row.runs} turned, slowest ${row.slowest.toFixed(2)} s, kept ≥ ${row.kept.toFixed(2)}, ${row.falls} falls, ${row.interlocks} interlocks\n`,
+    `${label}: ${row.turned}/${row.runs} turned, slowest ${row.slowest.toFixed(2)} s, least ${row.least.toFixed(0)}°, kept ≥ ${row.kept.toFixed(2)}, ${row.falls} falls, ${row.interlocks} interlocks\n`,
   );
   return row;
 });
@@ -84,12 +92,13 @@ rows.sort(
     a.falls + a.interlocks - (b.falls + b.interlocks) ||
     b.turned - a.turned ||
     a.slowest - b.slowest ||
+    b.least - a.least ||
     b.kept - a.kept,
 );
 const top = rows.slice(0, Number(values.top));
 for (const r of top)
   process.stdout.write(
-    `${r.label}\t${r.turned}/${r.runs}\tslowest ${r.slowest.toFixed(2)}\tkept ${r.kept.toFixed(2)}\tfalls ${r.falls}\tinterlocks ${r.interlocks}\n`,
+    `${r.label}\t${r.turned}/${r.runs}\tslowest ${r.slowest.toFixed(2)}\tleast ${r.least.toFixed(0)}°\tkept ${r.kept.toFixed(2)}\tfalls ${r.falls}\tinterlocks ${r.interlocks}\n`,
   );
 if (values.save) {
   mkdirSync(values.save, { recursive: true });
