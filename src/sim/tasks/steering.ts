@@ -58,6 +58,11 @@ export const steerSettingsSchema = z.strictObject({
   /** 'arc': the share of a window's ground that counts without any turn (absent: 0.25). */
   arcStraightCredit: z.number().min(0).max(1).optional(),
   /**
+   * 'arc': a window's ground counts up to this many units a second (absent: no cap), so that
+   * beyond a walking speed only the turn pays: a tight turn, not a fast wide curve.
+   */
+  arcSpeedCap: z.number().positive().optional(),
+  /**
    * Keep the command within this many degrees of the turn the body has made (as the drive keys'
    * HeadingCommander does), so a body that lags is asked for "as fast as you can" instead of a
    * command that runs away past 180°; absent: no limit.
@@ -317,7 +322,8 @@ export class SpinProgress extends WindowedMeasure {
  * (the heading at its start plus half the turn made in it) less lateralWeight × what went sideways
  * of that, times c + (1 − c) × min(max(made / asked, 0), 1): `asked` the command's turn in the
  * window (from the schedule, not the lead-limited command), `made` the body's turn the same way,
- * c = arcStraightCredit; a window whose command holds counts whole. Unlike 'walk', a walker that
+ * c = arcStraightCredit; a window whose command holds counts whole; with arcSpeedCap a window's
+ * ground counts up to that speed. Unlike 'walk', a walker that
  * keeps straight on earns only c of its ground however far the command has run ahead, so the
  * selection pressure towards turning does not fade with the lead (docs/steering.md). Windows of
  * about one gait period keep a gait's wobble from counting as a turn.
@@ -350,10 +356,12 @@ export class ArcProgress extends WindowedMeasure {
     this.windowHeading = this.lastHeading;
   }
 
-  /** max(along − k·sideways, 0) of the open window, along its mean heading. */
+  /** max(along − k·sideways, 0) of the open window, along its mean heading, up to the speed cap. */
   private windowGround(): number {
     this.project(this.windowHeading + 0.5 * this.windowTurn);
-    return Math.max(_split.along - this.settings.lateralWeight * _split.sideways, 0);
+    const ground = Math.max(_split.along - this.settings.lateralWeight * _split.sideways, 0);
+    const cap = this.settings.arcSpeedCap;
+    return cap === undefined ? ground : Math.min(ground, cap * (this.lastTime - this.windowStart));
   }
 
   private windowScore(): number {

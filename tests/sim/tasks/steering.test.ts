@@ -220,8 +220,12 @@ describe('ArcProgress', () => {
     windowSeconds: 1,
   });
   /** A body moving at `speed` along its heading, which turns at `rate` (rad/s), for 4 s. */
-  const drive = (rate: number, speed: number, credit?: number) => {
-    const s = credit === undefined ? arc : { ...arc, arcStraightCredit: credit };
+  const drive = (rate: number, speed: number, credit?: number, cap?: number) => {
+    const s = {
+      ...arc,
+      ...(credit === undefined ? {} : { arcStraightCredit: credit }),
+      ...(cap ? { arcSpeedCap: cap } : {}),
+    };
     const p = new ArcProgress(s, new SteerSchedule(s, 1, 4));
     p.begin(0, 0, 0);
     let x = 0;
@@ -251,6 +255,12 @@ describe('ArcProgress', () => {
     // the wrong way round: the credit only
     const wrong = drive(-45 * DEG, 1);
     expect(wrong.score).toBeCloseTo(0.25 * wrong.ground, 9);
+  });
+
+  it('arcSpeedCap: ground beyond the cap does not count, so only the turn pays above it', () => {
+    expect(drive(45 * DEG, 2, undefined, 0.5).ground).toBeCloseTo(4 * 0.5, 12);
+    expect(drive(45 * DEG, 0.4, undefined, 0.5).ground).toBeCloseTo(drive(45 * DEG, 0.4).ground, 12);
+    expect(drive(0, 2, undefined, 0.5).score).toBeCloseTo(0.25 * 2, 9);
   });
 
   it('gives nothing for turning on the spot or going backwards, and counts the open window', () => {
