@@ -318,21 +318,26 @@ export class SpinProgress extends WindowedMeasure {
 }
 
 /**
- * Walking a curve, window by window. A window's ground counts along the body's mean heading in it
- * (the heading at its start plus half the turn made in it) less lateralWeight × what went sideways
- * of that, times c + (1 − c) × min(max(made / asked, 0), 1): `asked` the command's turn in the
- * window (from the schedule, not the lead-limited command), `made` the body's turn the same way,
- * c = arcStraightCredit; a window whose command holds counts whole; with arcSpeedCap a window's
- * ground counts up to that speed. Unlike 'walk', a walker that
- * keeps straight on earns only c of its ground however far the command has run ahead, so the
- * selection pressure towards turning does not fade with the lead (docs/steering.md). Windows of
- * about one gait period keep a gait's wobble from counting as a turn.
+ * Walking a curve. Each window's ground counts along the body's mean heading in it (the heading at
+ * its start plus half the turn made in it) less lateralWeight × what went sideways of that, up to
+ * arcSpeedCap; ground lost (a window that went backwards) counts against in full. A window's
+ * ground is weighted by c + (1 − c) × F, c = arcStraightCredit and F the share of the command's
+ * turning so far (from the schedule, not the lead-limited command; over the windows in which it
+ * turned, each turn counted the way it went) that the body made with it, in [0, 1]; while the
+ * command has not turned yet, F = 1. The score is the sum, at least 0.
+ * Unlike 'walk', a walker that keeps straight on earns only c of its ground however far the
+ * command has run ahead; and because both the ground and the turn are totals, a body that rocks
+ * forwards and back, or wobbles its heading, earns nothing for it (session 13: per-window credit
+ * with lost ground ignored bred exactly that).
  */
 export class ArcProgress extends WindowedMeasure {
   /** Total ground along the heading, less sideways, before the turn factor (for logs). */
   ground = 0;
-  /** Total score. */
+  /** Total score, before the floor at 0. */
   score = 0;
+  /** Totals over the windows in which the command turned: how far it turned, and the body with it (radians). */
+  private askedSoFar = 0;
+  private madeSoFar = 0;
   private lastHeading = 0;
   private windowHeading = 0;
   private windowTurn = 0;
@@ -340,6 +345,8 @@ export class ArcProgress extends WindowedMeasure {
   protected restart(baseHeading: number): void {
     this.ground = 0;
     this.score = 0;
+    this.askedSoFar = 0;
+    this.madeSoFar = 0;
     this.lastHeading = this.windowHeading = baseHeading;
     this.windowTurn = 0;
   }
@@ -350,32 +357,43 @@ export class ArcProgress extends WindowedMeasure {
   }
 
   protected closeWindow(): void {
-    this.ground += this.windowGround();
-    this.score += this.windowScore();
+    const ground = this.windowGround();
+    this.ground += ground;
+    this.score += this.windowScore(ground);
+    const asked = this.windowAsked();
+    this.askedSoFar += Math.abs(asked);
+    this.madeSoFar += Math.sign(asked) * this.windowTurn;
     this.windowTurn = 0;
     this.windowHeading = this.lastHeading;
   }
 
-  /** max(along − k·sideways, 0) of the open window, along its mean heading, up to the speed cap. */
+  /** along − k·sideways of the open window, along its mean heading, up to the speed cap. */
   private windowGround(): number {
     this.project(this.windowHeading + 0.5 * this.windowTurn);
-    const ground = Math.max(_split.along - this.settings.lateralWeight * _split.sideways, 0);
+    const ground = _split.along - this.settings.lateralWeight * _split.sideways;
     const cap = this.settings.arcSpeedCap;
     return cap === undefined ? ground : Math.min(ground, cap * (this.lastTime - this.windowStart));
   }
 
-  private windowScore(): number {
-    const ground = this.windowGround();
-    if (ground === 0) return 0;
-    const asked = this.schedule.at(this.lastTime) - this.schedule.at(this.windowStart);
-    if (asked === 0) return ground;
-    const follow = Math.min(Math.max((Math.sign(asked) * this.windowTurn) / Math.abs(asked), 0), 1);
+  /** The command's turn in the open window (radians, signed). */
+  private windowAsked(): number {
+    return this.schedule.at(this.lastTime) - this.schedule.at(this.windowStart);
+  }
+
+  /** The open window's score for its ground: lost ground in full, gained ground × the turn factor. */
+  private windowScore(ground: number): number {
+    if (ground <= 0) return ground;
+    const asked = this.windowAsked();
+    const total = this.askedSoFar + Math.abs(asked);
+    if (total === 0) return ground;
+    const made = this.madeSoFar + Math.sign(asked) * this.windowTurn;
+    const follow = Math.min(Math.max(made / total, 0), 1);
     const credit = this.settings.arcStraightCredit ?? 0.25;
     return ground * (credit + (1 - credit) * follow);
   }
 
   distance(): number {
-    return this.score + this.windowScore();
+    return Math.max(this.score + this.windowScore(this.windowGround()), 0);
   }
 
   parts(): Record<string, number> {

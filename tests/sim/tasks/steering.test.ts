@@ -263,6 +263,35 @@ describe('ArcProgress', () => {
     expect(drive(0, 2, undefined, 0.5).score).toBeCloseTo(0.25 * 2, 9);
   });
 
+  /** Feeds samples every 0.05 s from `step(k)` → [x, z, heading] for 4 s. */
+  const feed = (step: (k: number) => [number, number, number]) => {
+    const p = new ArcProgress(arc, new SteerSchedule(arc, 1, 4));
+    p.begin(0, 0, 0);
+    for (let k = 1; k <= 80; k++) {
+      const [x, z, h] = step(k);
+      p.record(k * 0.05, x, z, h);
+    }
+    return p;
+  };
+
+  it('pays nothing for rocking forwards while turning and back while turning back', () => {
+    // 1 s forwards turning left 30°, 1 s backwards turning right 30°, twice
+    const rocker = feed((k) => {
+      const phase = k % 40;
+      const a = phase <= 20 ? phase / 20 : (40 - phase) / 20;
+      return [0, a, a * 30 * DEG];
+    });
+    expect(rocker.ground).toBeLessThan(0.01);
+    expect(rocker.distance()).toBe(0);
+  });
+
+  it('pays a straight walk with a wobbling heading only the straight credit', () => {
+    // ±20° twice a second: a gait's sway, no net turn
+    const wobbler = feed((k) => [0, k * 0.05, 20 * DEG * Math.sin(2 * Math.PI * k * 0.1)]);
+    expect(wobbler.distance()).toBeLessThan(0.3 * wobbler.ground);
+    expect(wobbler.distance()).toBeGreaterThan(0.2 * wobbler.ground);
+  });
+
   it('gives nothing for turning on the spot or going backwards, and counts the open window', () => {
     expect(drive(45 * DEG, 0).distance()).toBe(0);
     expect(drive(45 * DEG, -1).distance()).toBe(0);
