@@ -157,8 +157,9 @@ export function steerMeasure(settings: SteerSettings, schedule: SteerSchedule): 
 const _split = { along: 0, sideways: 0 };
 
 /**
- * The window bookkeeping the measures share: where the open window began, and the latest sample.
- * A window closes on the first sample at least `windowSeconds` after it began.
+ * The window bookkeeping the measures share: where the open window began, the latest sample, and
+ * the body's heading at the window's start and its turn since (unwrapped step by step). A window
+ * closes on the first sample at least `windowSeconds` after it began.
  */
 abstract class WindowedMeasure implements SteerMeasure {
   protected windowStart = 0;
@@ -167,6 +168,9 @@ abstract class WindowedMeasure implements SteerMeasure {
   protected lastTime = 0;
   protected lastX = 0;
   protected lastZ = 0;
+  protected windowHeading = 0;
+  protected windowTurn = 0;
+  private lastHeading = 0;
 
   constructor(
     protected readonly settings: SteerSettings,
@@ -178,11 +182,14 @@ abstract class WindowedMeasure implements SteerMeasure {
     this.startX = this.lastX = x;
     this.startZ = this.lastZ = z;
     this.lastTime = 0;
+    this.lastHeading = this.windowHeading = baseHeading;
+    this.windowTurn = 0;
     this.restart(baseHeading);
   }
 
   record(time: number, x: number, z: number, heading: number): void {
-    this.observe(heading);
+    this.windowTurn += wrapAngle(heading - this.lastHeading);
+    this.lastHeading = heading;
     this.lastX = x;
     this.lastZ = z;
     this.lastTime = time;
@@ -191,6 +198,13 @@ abstract class WindowedMeasure implements SteerMeasure {
     this.windowStart = time;
     this.startX = x;
     this.startZ = z;
+    this.windowHeading = heading;
+    this.windowTurn = 0;
+  }
+
+  /** The command's turn in the open window (radians, signed). */
+  protected windowAsked(): number {
+    return this.schedule.at(this.lastTime) - this.schedule.at(this.windowStart);
   }
 
   /**
@@ -208,8 +222,6 @@ abstract class WindowedMeasure implements SteerMeasure {
 
   /** Totals back to zero at the start of the scored phase. */
   protected abstract restart(baseHeading: number): void;
-  /** Each sample's heading, for measures that follow it. */
-  protected observe(_heading: number): void {}
   /** Adds the window from (windowStart, start) to (lastTime, last) to the totals. */
   protected abstract closeWindow(): void;
   abstract distance(): number;
@@ -273,30 +285,19 @@ export class SteerProgress extends WindowedMeasure {
 export class SpinProgress extends WindowedMeasure {
   turned = 0;
   moved = 0;
-  private lastHeading = 0;
-  /** The heading change within the open window, unwrapped step by step. */
-  private windowTurn = 0;
 
-  protected restart(baseHeading: number): void {
+  protected restart(): void {
     this.turned = 0;
     this.moved = 0;
-    this.lastHeading = baseHeading;
-    this.windowTurn = 0;
-  }
-
-  protected override observe(heading: number): void {
-    this.windowTurn += wrapAngle(heading - this.lastHeading);
-    this.lastHeading = heading;
   }
 
   protected closeWindow(): void {
     this.turned += this.windowScore();
     this.moved += this.windowMoved();
-    this.windowTurn = 0;
   }
 
   private windowScore(): number {
-    const asked = this.schedule.at(this.lastTime) - this.schedule.at(this.windowStart);
+    const asked = this.windowAsked();
     if (asked === 0) return 0;
     const made = Math.sign(asked) * this.windowTurn;
     return Math.min(Math.abs(asked), Math.max(0, made));
@@ -338,22 +339,12 @@ export class ArcProgress extends WindowedMeasure {
   /** Totals over the windows in which the command turned: how far it turned, and the body with it (radians). */
   private askedSoFar = 0;
   private madeSoFar = 0;
-  private lastHeading = 0;
-  private windowHeading = 0;
-  private windowTurn = 0;
 
-  protected restart(baseHeading: number): void {
+  protected restart(): void {
     this.ground = 0;
     this.score = 0;
     this.askedSoFar = 0;
     this.madeSoFar = 0;
-    this.lastHeading = this.windowHeading = baseHeading;
-    this.windowTurn = 0;
-  }
-
-  protected override observe(heading: number): void {
-    this.windowTurn += wrapAngle(heading - this.lastHeading);
-    this.lastHeading = heading;
   }
 
   protected closeWindow(): void {
@@ -363,8 +354,6 @@ export class ArcProgress extends WindowedMeasure {
     const asked = this.windowAsked();
     this.askedSoFar += Math.abs(asked);
     this.madeSoFar += Math.sign(asked) * this.windowTurn;
-    this.windowTurn = 0;
-    this.windowHeading = this.lastHeading;
   }
 
   /** along − k·sideways of the open window, along its mean heading, up to the speed cap. */
@@ -373,11 +362,6 @@ export class ArcProgress extends WindowedMeasure {
     const ground = _split.along - this.settings.lateralWeight * _split.sideways;
     const cap = this.settings.arcSpeedCap;
     return cap === undefined ? ground : Math.min(ground, cap * (this.lastTime - this.windowStart));
-  }
-
-  /** The command's turn in the open window (radians, signed). */
-  private windowAsked(): number {
-    return this.schedule.at(this.lastTime) - this.schedule.at(this.windowStart);
   }
 
   /** The open window's score for its ground: lost ground in full, gained ground × the turn factor. */
