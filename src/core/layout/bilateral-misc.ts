@@ -20,15 +20,12 @@ import { LEG_COUNT, MISC_SLOTS, TURN_SLOTS } from './body-grid';
 /** Names of the bilateral misc row's eight columns, in column order. */
 export const BILATERAL_MISC_NAMES = ['pitch+roll', 'yaw', 'sin', 'cos', 'pitch−roll', '−yaw', '−sin', '−cos'] as const;
 
-const THESIS_MISC_NAMES: readonly (string | undefined)[] = Array.from(
-  { length: LEG_COUNT },
-  (_, slot) => Object.entries(MISC_SLOTS).find(([, at]) => at === slot)?.[0],
-);
+/** A slot map's names by column (undefined where it names none). */
+const namesByColumn = (slots: Readonly<Record<string, number>>): readonly (string | undefined)[] =>
+  Array.from({ length: LEG_COUNT }, (_, slot) => Object.entries(slots).find(([, at]) => at === slot)?.[0]);
 
-const TURN_NAMES: readonly (string | undefined)[] = Array.from(
-  { length: LEG_COUNT },
-  (_, slot) => Object.entries(TURN_SLOTS).find(([, at]) => at === slot)?.[0],
-);
+const THESIS_MISC_NAMES = namesByColumn(MISC_SLOTS);
+const TURN_NAMES = namesByColumn(TURN_SLOTS);
 
 /**
  * The body signal a misc-row input slot holds, in either layout (undefined: an unused slot);
