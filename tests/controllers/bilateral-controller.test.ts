@@ -69,6 +69,12 @@ describe('a bilateral controller', () => {
       'yaw',
       undefined,
     ]);
+    // with turn inputs (turnInputGain) the thesis layout's free slots 4 and 5 are named; the rest as before
+    expect([miscInputName(4, false, true), miscInputName(5, false, true), miscInputName(2, false, true)]).toEqual([
+      'turn·sin',
+      'turn·cos',
+      'yaw',
+    ]);
   });
 
   it('acts on the reflected body half a period later as the reflection of how it acts now', () => {
